@@ -29,6 +29,7 @@
 #include "particles.hpp"
 #include "progress.hpp"
 #include "slab_exchange.hpp"
+#include "spanwise_pressure.hpp"
 
 namespace gibm {
 
@@ -79,6 +80,8 @@ class CoupledFluid {
   CheckpointBlobs read_checkpoint(const std::string& path);
 
   const SolverConfig& config() const { return solver_.config(); }
+  // The flow, read-only: for diagnostics such as spanwise_pressure.hpp.
+  const FluidSolver& solver() const { return solver_; }
   const Grid& grid() const { return solver_.grid(); }
   long step_count() const { return solver_.step_count(); }
   double time() const { return solver_.time(); }

@@ -7,28 +7,6 @@
 #include "hdf5_file.hpp"
 
 namespace gibm {
-namespace {
-
-// Rows [offset, offset + local) of a [total][cols] dataset, written collectively.
-void write_rows(H5File& file, const std::string& name, hid_t file_type, hid_t mem_type, const void* data, hsize_t total,
-                hsize_t cols, hsize_t offset, hsize_t local) {
-  const int rank = cols > 1 ? 2 : 1;
-  const hsize_t dims[2] = {total, cols}, start[2] = {offset, 0}, count[2] = {local, cols};
-  H5Id space(file.check(H5Screate_simple(rank, dims, nullptr), "creating the space of " + name), H5Sclose);
-  H5Id set(file.check(H5Dcreate2(file.id(), name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                      "creating dataset " + name),
-           H5Dclose);
-  H5Id mem(file.check(H5Screate_simple(rank, count, nullptr), "creating the memory space of " + name), H5Sclose);
-  if (local > 0) {
-    file.check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), "selecting rows of " + name);
-  } else {
-    file.check(H5Sselect_none(space), "selecting nothing in " + name);
-    file.check(H5Sselect_none(mem), "selecting nothing in " + name);
-  }
-  file.check(H5Dwrite(set, mem_type, mem, space, file.collective(), data), "writing " + name);
-}
-
-}  // namespace
 
 long write_grains(const std::string& h5_path, const Spheres& owned, long step, double time, double grains_time,
                   MPI_Comm comm) {
@@ -56,11 +34,11 @@ long write_grains(const std::string& h5_path, const Spheres& owned, long step, d
   file.write_attribute(file.id(), "time", std::vector<double>{time});
   file.write_attribute(file.id(), "grains_time", std::vector<double>{grains_time});
   file.write_attribute(file.id(), "count", std::vector<long long>{total});
-  write_rows(file, "tag", H5T_STD_I64LE, H5T_NATIVE_LLONG, tag.data(), total, 1, offset, local);
-  write_rows(file, "radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, radius.data(), total, 1, offset, local);
+  file.write_rows("tag", H5T_STD_I64LE, H5T_NATIVE_LLONG, tag.data(), total, 1, offset, local);
+  file.write_rows("radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, radius.data(), total, 1, offset, local);
   const char* names[5] = {"position", "velocity", "omega", "hydro_force", "hydro_torque"};
   for (int q = 0; q < 5; ++q)
-    write_rows(file, names[q], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, vec[q].data(), total, 3, offset, local);
+    file.write_rows(names[q], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, vec[q].data(), total, 3, offset, local);
   file.close();
   return total;
 }

@@ -135,6 +135,24 @@ void H5File::write_replicated(const std::string& name, const std::vector<double>
   check(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem, space, dxpl_, values.data()), "writing dataset " + name);
 }
 
+void H5File::write_rows(const std::string& name, hid_t file_type, hid_t mem_type, const void* data, hsize_t total,
+                        hsize_t cols, hsize_t offset, hsize_t local) const {
+  const int rank = cols > 1 ? 2 : 1;
+  const hsize_t dims[2] = {total, cols}, start[2] = {offset, 0}, count[2] = {local, cols};
+  H5Id space(check(H5Screate_simple(rank, dims, nullptr), "creating the space of " + name), H5Sclose);
+  H5Id set(check(H5Dcreate2(file_, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 "creating dataset " + name),
+           H5Dclose);
+  H5Id mem(check(H5Screate_simple(rank, count, nullptr), "creating the memory space of " + name), H5Sclose);
+  if (local > 0) {
+    check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), "selecting rows of " + name);
+  } else {
+    check(H5Sselect_none(space), "selecting nothing in " + name);
+    check(H5Sselect_none(mem), "selecting nothing in " + name);
+  }
+  check(H5Dwrite(set, mem_type, mem, space, dxpl_, data), "writing " + name);
+}
+
 std::vector<double> H5File::read_replicated(const std::string& name) const {
   if (!exists(name)) throw RunError("HDF5: dataset " + name + " missing in " + path_);
   H5Id set(check(H5Dopen2(file_, name.c_str(), H5P_DEFAULT), "opening dataset " + name), H5Dclose);

@@ -81,6 +81,10 @@ class H5File {
 
   // A 1-D dataset whose content every rank holds: rank 0 writes it (collective call).
   void write_replicated(const std::string& name, const std::vector<double>& values) const;
+  // Rows [offset, offset + local) of a [total][cols] dataset (1-D when cols
+  // is 1), each rank its own rows from `data`, written collectively.
+  void write_rows(const std::string& name, hid_t file_type, hid_t mem_type, const void* data, hsize_t total,
+                  hsize_t cols, hsize_t offset, hsize_t local) const;
   // Every rank reads the whole 1-D dataset.
   std::vector<double> read_replicated(const std::string& name) const;
 

@@ -10,7 +10,9 @@ add_library(gibm_liggghts_plugin STATIC
   style_registry.cpp
   fix_lubrication.cpp
   fix_ibm_fluid.cpp
-  fix_ibm_fluid_checkpoint.cpp)
+  fix_ibm_fluid_checkpoint.cpp
+  fix_collapse_diagnostics.cpp
+  collapse_measures.cpp)
 target_include_directories(gibm_liggghts_plugin
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   SYSTEM PUBLIC ${LIGGGHTS_INCLUDE_DIR})

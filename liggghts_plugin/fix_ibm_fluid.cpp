@@ -250,9 +250,11 @@ void FixIbmFluid::setup(int vflag) {
     fluid_step();
     have_forces_ = true;
   }
-  // fluid steps of this run: the DEM steps k in (ntimestep, laststep] with
-  // k - last_fluid_dem_step_ a multiple of N
-  const long fluid_left = long(update->laststep - last_fluid_dem_step_) / every_ -
+  // fluid steps of this run: the DEM steps k in (ntimestep, last] with
+  // k - last_fluid_dem_step_ a multiple of N; last is the run's `stop` step
+  // when given (a run split into chunks: the ETA is to the end of them all)
+  const bigint last = std::max(update->laststep, update->endstep);
+  const long fluid_left = long(last - last_fluid_dem_step_) / every_ -
                           long(update->ntimestep - last_fluid_dem_step_) / every_;
   fluid_->start_run(fluid_->step_count() + fluid_left, log_streams());
   post_force(vflag);

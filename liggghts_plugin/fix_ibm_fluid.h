@@ -50,6 +50,10 @@ class FixIbmFluid : public LAMMPS_NS::Fix {
   int maxsize_restart() override;
   void pre_initial_integrate() override;
 
+  // The coupled fluid (null before the first init()): read by other fixes,
+  // e.g. fix collapse/diagnostics for the basal pressure.
+  const CoupledFluid* fluid() const { return fluid_.get(); }
+
  private:
   void parse_keywords(int narg, char** arg);
   void warn_missing_buoyancy();

@@ -14,6 +14,7 @@
 #include <map>
 #include <string>
 
+#include "fix_collapse_diagnostics.h"
 #include "fix_ibm_fluid.h"
 #include "fix_lubrication.h"
 #include "lammps.h"
@@ -46,6 +47,7 @@ void register_fix_styles(LAMMPS_NS::LAMMPS* lmp) {
   std::map<std::string, FixCreator>& fix_map = *(lmp->modify->*modify_fix_map());
   fix_map["lubrication"] = &create_fix<FixLubrication>;
   fix_map["ibm/fluid"] = &create_fix<FixIbmFluid>;
+  fix_map["collapse/diagnostics"] = &create_fix<FixCollapseDiagnostics>;
 }
 
 }  // namespace gibm

@@ -16,7 +16,7 @@ for case in "0.5 2 327 1.0" "0.5 5 798 0.25" "1 2 665 1.0" "1.5 2 985 1.0"; do
   start=$(date +%s)
   "$here/run.sh" "$1" "$2" -var mu_settle "$4" "${extra[@]}"
   wall=$(( $(date +%s) - start ))
-  p="$repo/runs/column_generation/packing_a${1}_W${2}.txt"
+  p="$repo/runs/column_generation/packing_column_a${1}_W${2}.txt"
   echo "$1 $2 $3 $(awk '/grains N_g/{n=$3} /phi control volume  /{c=$4} /grain volume/{v=$8} /mean height/{h=$6} END{gsub(/\(/,"",h); print n, c, v, h}' "$p") $wall $NP" >> "$summary"
 done
 cat "$summary"

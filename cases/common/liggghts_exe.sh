@@ -13,7 +13,7 @@ if [[ -z "${LIGGGHTS:-}" ]]; then
 fi
 NP=${NP:-2}
 run_liggghts() {
-  mpirun --oversubscribe --allow-run-as-root -np "$NP" "$LIGGGHTS" "$@"
+  mpirun --oversubscribe --allow-run-as-root --bind-to none -np "$NP" "$LIGGGHTS" "$@"
 }
 # column_for A W_D: the path of the Table 1 column of aspect ratio A and width
 # W_D D, generated first when missing (narrow columns are poured with mu = 1.0

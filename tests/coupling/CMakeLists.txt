@@ -2,6 +2,8 @@
 # and the fluid's y-slabs (fake grains, no LIGGGHTS), at 1, 2 and 3 ranks.
 gibm_add_test(NAME coupling_slab_exchange SOURCES test_slab_exchange.cpp LIBS gibm_coupling gibm_heap_allocations RANKS 1 2 3
               LABELS coupling)
+gibm_add_test(NAME coupling_spanwise_pressure SOURCES test_spanwise_pressure.cpp LIBS gibm_coupling RANKS 1 2 3
+              LABELS coupling)
 
 # fix ibm/fluid through the driver: LIGGGHTS scripts run by Python checkers
 # (/usr/bin/python3, which has numpy), as in tests/plugin/.

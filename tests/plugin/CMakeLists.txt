@@ -87,6 +87,8 @@ endforeach()
 # The per-pair law and update (lubrication_law.h) against exact one-step results.
 gibm_add_test(NAME test_lubrication_law SOURCES test_lubrication_law.cpp
               LIBS gibm_liggghts_plugin RANKS 1 LABELS plugin)
+gibm_add_test(NAME test_collapse_measures SOURCES test_collapse_measures.cpp
+              LIBS gibm_liggghts_plugin RANKS 1 LABELS plugin)
 
 # Colliding cluster with stiff films (eta_e = 1e-6 R*): energy bound, momentum,
 # damping limit exercised.
@@ -95,3 +97,14 @@ add_test(NAME plugin_lubrication_stiff_colliding_cluster
                  --mpiexec ${MPIEXEC_EXECUTABLE} --driver $<TARGET_FILE:gibm_liggghts>
                  --input ${CMAKE_CURRENT_SOURCE_DIR}/lubrication_cluster.in)
 set_tests_properties(plugin_lubrication_stiff_colliding_cluster PROPERTIES TIMEOUT 120 LABELS plugin)
+
+# fix collapse/diagnostics: front, E_kx, envelope and the deposit against the
+# exact values of grains at constant velocity; a lost grain and each bad
+# keyword stop the run with a message that names them.
+foreach(np 1 2)
+  add_test(NAME plugin_collapse_diagnostics_np${np}
+           COMMAND ${GIBM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_collapse_diagnostics.py
+                   --mpiexec ${MPIEXEC_EXECUTABLE} --np ${np} --driver $<TARGET_FILE:gibm_liggghts>
+                   --input ${CMAKE_CURRENT_SOURCE_DIR}/collapse_diagnostics_scene.in)
+  set_tests_properties(plugin_collapse_diagnostics_np${np} PROPERTIES TIMEOUT 120 PROCESSORS ${np} LABELS plugin)
+endforeach()

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# One simulation of the paper's Table 1 (1-6) in one command: the column
+# (generated when missing), the coupled collapse to rest in
+# runs/wet_collapse_sim<N>/ (git-ignored), its measures (fix collapse/diagnostics)
+# and its figures. The grids (README.md, "Table 1 in this code"):
+#   sim  a    W/D  L/D H/D  D/dx  cells             uniform up to y  column
+#   1    0.5  2.1  64  30   10    640 x 176 x 21    16 D             dense
+#   2    0.5  2.1  64  30   20    1280 x 352 x 42   16 D             dense (as sim 1)
+#   3    0.5  5    64  30   10    640 x 176 x 50    16 D             dense, W = 5 D
+#   4    1    2.1  96  46   10    960 x 288 x 21    24 D             dense
+#   5    1.5  2.1  90  54   10    900 x 352 x 21    32 D             dense
+#   6    0.5  2.1  64  30   10    640 x 176 x 21    16 D             loose (settled in the fluid)
+# Usage: cases/wet_collapse/table1.sh N [extra -var NAME VALUE ...]
+# Environment: NP (ranks, default 2), LIGGGHTS (the driver gibm_liggghts).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../common/liggghts_exe.sh"
+[[ "$(basename "$LIGGGHTS")" == gibm_liggghts ]] || LIGGGHTS="$repo/build/liggghts_plugin/gibm_liggghts"
+sim=${1:?usage: table1.sh N (1-6) [-var NAME VALUE ...]}; shift
+case "$sim" in
+  1) a=0.5 W=2.1 L=64 H=30 per_D=10 ny=176 band=16 ;;
+  2) a=0.5 W=2.1 L=64 H=30 per_D=20 ny=352 band=16 ;;
+  3) a=0.5 W=5   L=64 H=30 per_D=10 ny=176 band=16 ;;
+  4) a=1   W=2.1 L=96 H=46 per_D=10 ny=288 band=24 ;;
+  5) a=1.5 W=2.1 L=90 H=54 per_D=10 ny=352 band=32 ;;
+  6) a=0.5 W=2.1 L=64 H=30 per_D=10 ny=176 band=16 ;;
+  *) echo "table1.sh: simulation '$sim' is not one of Table 1's 1-6" >&2; exit 2 ;;
+esac
+if [[ "$sim" == 6 ]]; then
+  column="$repo/runs/column_generation/loose_column_a${a}_W${W}.data"
+  [[ -f "$column" ]] || "$repo/cases/column_generation/loose.sh" "$a" "$W" >&2
+else
+  column=$(column_for "$a" "$W")
+fi
+out="$repo/runs/wet_collapse_sim$sim"
+mkdir -p "$out" && cd "$out"
+echo "Table 1 simulation $sim: a = $a, W = $W D, L x H = $L D x $H D, D/dx = $per_D, $NP ranks, in $out"
+start=$(date +%s)
+run_liggghts -in "$here/wet_collapse.in" -var cases "$repo/cases" -var column "$column" \
+  -var a "$a" -var W_D "$W" -var L_D "$L" -var H_D "$H" -var per_D "$per_D" -var ny "$ny" -var band_D "$band" \
+  -log log.liggghts -echo none "$@" | grep -a -E "^(column|wet collapse|collapse/diag)|^fluid step|ERROR|WARNING"
+wall=$(( $(date +%s) - start ))
+echo "sim=$sim a=$a W_D=$W L_D=$L H_D=$H per_D=$per_D ny=$ny band_D=$band ranks=$NP wall_s=$wall column=$(basename "$column")" > run_info.txt
+echo "wall time $wall s on $NP ranks"
+/usr/bin/python3 "$repo/scripts/collapse_figures.py" --run "sim$sim=$out" -o "$out" || true

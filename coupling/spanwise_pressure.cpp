@@ -1,0 +1,72 @@
+#include "spanwise_pressure.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hdf5_file.hpp"
+
+namespace gibm {
+namespace {
+
+// The spanwise mean of p at cell (i, jl) of this rank's slab.
+double spanwise_mean(const Field& p, int i, int jl) {
+  double sum = 0.0;
+  for (int k = 0; k < p.nz(); ++k) sum += p(i, jl, k);
+  return sum / p.nz();
+}
+
+// Global cell row holding y (clamped into [0, H]).
+int row_of(const Grid& g, double y) {
+  int j = 0;
+  while (j < g.n[1] - 1 && g.yf(j) <= y) ++j;
+  return j;
+}
+
+}  // namespace
+
+double far_field_pressure(const FluidSolver& solver) {
+  const Grid& g = solver.grid();
+  const Slab& s = solver.slab();
+  const int jl = g.n[1] - 1 - s.j0;
+  double local = 0.0;
+  if (jl >= 0 && jl < s.nyl)
+    for (int i = 0; i < g.n[0]; ++i) local += spanwise_mean(solver.fields().p, i, jl);
+  double sum = 0.0;
+  MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, solver.comm());
+  return sum / g.n[0];
+}
+
+double spanwise_pressure_at(const FluidSolver& solver, double x, double y) {
+  const Grid& g = solver.grid();
+  const Slab& s = solver.slab();
+  const int i = std::clamp(int(std::floor(x / g.dx)), 0, g.n[0] - 1);
+  const int jl = row_of(g, y) - s.j0;
+  double local = (jl >= 0 && jl < s.nyl) ? spanwise_mean(solver.fields().p, i, jl) : 0.0, at = 0.0;
+  MPI_Allreduce(&local, &at, 1, MPI_DOUBLE, MPI_SUM, solver.comm());
+  return at - far_field_pressure(solver);
+}
+
+void write_spanwise_pressure(const std::string& path, const FluidSolver& solver,
+                             const std::map<std::string, std::vector<double>>& extra) {
+  const Grid& g = solver.grid();
+  const Slab& s = solver.slab();
+  const double reference = far_field_pressure(solver);
+  std::vector<double> rows(std::size_t(s.nyl) * g.n[0]);
+  for (int jl = 0; jl < s.nyl; ++jl)
+    for (int i = 0; i < g.n[0]; ++i) rows[std::size_t(jl) * g.n[0] + i] = spanwise_mean(solver.fields().p, i, jl) - reference;
+  std::vector<double> x(g.n[0]), y(g.n[1]);
+  for (int i = 0; i < g.n[0]; ++i) x[i] = g.xc(i);
+  for (int j = 0; j < g.n[1]; ++j) y[j] = g.yc(j);
+  H5File file(path, solver.comm(), H5File::Mode::Create);
+  file.write_attribute(file.id(), "time", std::vector<double>{solver.time()});
+  file.write_attribute(file.id(), "step", std::vector<long long>{solver.step_count()});
+  file.write_rows("p", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows.data(), g.n[1], g.n[0], s.j0, s.nyl);
+  file.write_replicated("x", x);
+  file.write_replicated("y", y);
+  for (const auto& [name, values] : extra) file.write_replicated(name, values);
+  file.close();
+}
+
+}  // namespace gibm

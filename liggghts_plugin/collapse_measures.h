@@ -1,0 +1,56 @@
+// The measures of a granular collapse that the paper reports (sect. 3,
+// Table 1, Figs. 3-8), as plain functions of the grains' positions and of
+// the recorded front: what fix collapse/diagnostics computes at run time
+// (doc/fix_collapse_diagnostics.md states each definition). No LIGGGHTS here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gibm {
+
+// One grain as the measures see it: centre x, y (m) and radius r (m).
+struct GrainExtent {
+  double x, y, r;
+};
+
+// Front of the connected mass (m): the grains are taken in the order of
+// their left edges x - r, starting from the wall x = 0; the mass reaches as
+// far as the largest x + r met so far, and ends at the first grain whose left
+// edge lies more than `gap` (m) beyond that reach. So a grain that rolled off
+// ahead of the mass does not count. Sorts `grains`.
+double front_of_mass(std::vector<GrainExtent>& grains, double gap);
+
+// Outer envelope h(x) (m): for each bin [k w, (k+1) w) of x, the highest
+// grain top y + r among the grains whose centre lies in the bin; 0 for an
+// empty bin. `height` is resized to the bin count and overwritten.
+void outer_envelope(const std::vector<GrainExtent>& grains, double bin_width, std::vector<double>& height);
+
+// The deposit at rest (Figs. 6, 7, 9) from its envelope.
+struct Deposit {
+  double height = 0;        // H_inf (m): the highest envelope bin
+  double plateau = 0;       // length (m) from the wall over which h >= H_inf - D/2
+  bool trapezoid = false;   // plateau >= max(0.2 R_o, 3 D); a triangle otherwise
+  double angle_deg = 0;     // static avalanche angle: -atan of the least-squares slope of h over
+                            // the bins past the plateau with 0.2 H_inf <= h <= 0.8 H_inf (NaN: < 3 bins)
+  int slope_bins = 0;       // bins in that fit
+};
+Deposit deposit_of(const std::vector<double>& height, double bin_width, double D, double R_o);
+
+// Front speed (m/s) in the constant-velocity phase (Figs. 4, 5): the
+// least-squares slope of front(t) over the samples whose run-out front - R_o
+// lies between 0.2 and 0.8 of the final one, final_front - R_o. NaN when
+// fewer than 3 samples qualify.
+double front_speed(const std::vector<double>& t, const std::vector<double>& front, double R_o, double final_front);
+
+// The paper's time scales (sect. 3.3, its refs [6] and [13]) for a column of
+// height H_o (m), grain density rho_p, fluid density rho and viscosity mu
+// (SI), gravity g: viscous T_v = 18 mu / (Delta rho g H_o), inertial
+// T_i = sqrt(rho H_o / (2 Delta rho g)), free fall T_ff = sqrt(2 rho_p H_o / (Delta rho g)),
+// Delta rho = rho_p - rho.
+struct CollapseTimes {
+  double viscous, inertial, free_fall;  // s
+};
+CollapseTimes collapse_times(double H_o, double rho_p, double rho, double mu, double g);
+
+}  // namespace gibm

@@ -1,0 +1,367 @@
+// fix collapse/diagnostics: every `every` DEM steps (by default at each fluid
+// step of fix ibm/fluid), after the step:
+//   1. the grains' x, y, r to every rank (the front and the envelope need
+//      them all; a few thousand grains), E_kx and the largest speed reduced;
+//   2. front of the connected mass, E_kx/(m g D) and its maximum, the basal
+//      pore pressure P_b with its signed maximum (fix ibm/fluid's flow),
+//      one row of <prefix>series.csv;
+//   3. every envelope_every / maps_every steps the outer envelope
+//      (<prefix>envelope.csv) and the spanwise pressure map (<prefix>pressure_<step>.h5);
+//   4. the rest test: once every grain has stayed slower than rest_speed for
+//      rest_time, the deposit and the front speed are measured, written to
+//      <prefix>deposit.txt and printed, and f_ID[8] becomes 1 so that the
+//      input script can end the run (doc: "Ending the run at rest").
+// Definitions: collapse_measures.h; units and columns: the doc page.
+#include "fix_collapse_diagnostics.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_ibm_fluid.h"
+#include "group.h"
+#include "modify.h"
+#include "time_series.hpp"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::FixConst;
+
+namespace gibm {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr const char* kKeywords =
+    "R_o, H_o, every, fluid, envelope_every, maps_every, probe, bin, front_gap, rest, D, gravity or file";
+constexpr int kVectorSize = 10;
+constexpr double kStateVersion = 1;
+
+}  // namespace
+
+FixCollapseDiagnostics::FixCollapseDiagnostics(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
+  parse_keywords(narg, arg);
+  vector_flag = 1;
+  size_vector = kVectorSize;
+  global_freq = 1;  // the values of the last sample, at any step
+  extvector = 0;
+  restart_global = 1;
+}
+
+FixCollapseDiagnostics::~FixCollapseDiagnostics() = default;
+
+void FixCollapseDiagnostics::parse_keywords(int narg, char** arg) {
+  std::set<std::string> seen;
+  auto number = [&](const std::string& key, const char* text, double min, bool open) {
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !std::isfinite(v) || (open ? !(v > min) : !(v >= min)))
+      error->fix_error(FLERR, this,
+                       format("keyword '%s' value '%s' must be a number %s %g", key.c_str(), text, open ? ">" : ">=", min)
+                           .c_str());
+    return v;
+  };
+  auto whole = [&](const std::string& key, const char* text, long min) {
+    char* end = nullptr;
+    const long v = std::strtol(text, &end, 10);
+    if (end == text || *end != '\0' || v < min || v > 2000000000L)
+      error->fix_error(FLERR, this,
+                       format("keyword '%s' value '%s' must be a whole number in [%ld, 2e9]", key.c_str(), text, min)
+                           .c_str());
+    return int(v);
+  };
+  for (int iarg = 3; iarg < narg;) {
+    const std::string key = arg[iarg];
+    const int values = key == "probe" || key == "rest" ? 2 : 1;
+    if (!seen.insert(key).second) error->fix_error(FLERR, this, ("keyword '" + key + "' is given twice").c_str());
+    if (iarg + values >= narg)
+      error->fix_error(FLERR, this, format("keyword '%s' needs %d value(s)", key.c_str(), values).c_str());
+    const char* v = arg[iarg + 1];
+    if (key == "R_o") R_o_ = number(key, v, 0, true);
+    else if (key == "H_o") H_o_ = number(key, v, 0, true);
+    else if (key == "every") every_ = whole(key, v, 1);
+    else if (key == "fluid") fluid_id_ = v;
+    else if (key == "envelope_every") envelope_every_ = whole(key, v, 0);
+    else if (key == "maps_every") maps_every_ = whole(key, v, 0);
+    else if (key == "probe") probe_x_ = number(key, v, 0, false), probe_y_ = number(key, arg[iarg + 2], 0, false);
+    else if (key == "bin") bin_D_ = number(key, v, 0, true);
+    else if (key == "front_gap") gap_D_ = number(key, v, 0, false);
+    else if (key == "rest") rest_speed_ = number(key, v, 0, true), rest_time_ = number(key, arg[iarg + 2], 0, false);
+    else if (key == "D") D_ = number(key, v, 0, true);
+    else if (key == "gravity") g_ = number(key, v, 0, true);
+    else if (key == "file") prefix_ = v;
+    else error->fix_error(FLERR, this, ("unknown keyword '" + key + "' (expected " + kKeywords + ")").c_str());
+    iarg += 1 + values;
+  }
+  if (R_o_ == 0 || H_o_ == 0)
+    error->fix_error(FLERR, this, "keywords 'R_o' and 'H_o' (the initial column length and height, m) are required");
+  nevery = 1;  // LIGGGHTS reads nevery before init(); end_of_step() keeps the cadence every_
+}
+
+int FixCollapseDiagnostics::setmask() { return END_OF_STEP; }
+
+void FixCollapseDiagnostics::init() {
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->fix_error(FLERR, this, ("needs per-grain radius and mass, which atom style '" +
+                                   std::string(atom->atom_style) + "' lacks (use atom_style granular)").c_str());
+  if (domain->periodicity[0] || domain->periodicity[1])
+    error->fix_error(FLERR, this, "the collapse runs along x with gravity along -y: x and y must not be periodic");
+  fluid_fix_ = nullptr;
+  if (!fluid_id_.empty()) {
+    const int ifix = modify->find_fix(fluid_id_.c_str());
+    if (ifix < 0) error->fix_error(FLERR, this, ("keyword 'fluid' names unknown fix '" + fluid_id_ + "'").c_str());
+    fluid_fix_ = dynamic_cast<FixIbmFluid*>(modify->fix[ifix]);
+    if (!fluid_fix_)
+      error->fix_error(FLERR, this, ("keyword 'fluid': fix '" + fluid_id_ + "' is a fix " + modify->fix[ifix]->style +
+                                     ", not a fix ibm/fluid").c_str());
+    if (ifix > modify->find_fix(id))
+      error->fix_error(FLERR, this, ("define fix ibm/fluid '" + fluid_id_ + "' before this fix: the pressure is read "
+                                     "after its fluid step").c_str());
+    const SolverConfig& c = fluid_fix_->fluid()->config();
+    rho_ = c.density, mu_ = c.viscosity;
+    if (g_ == 0) g_ = std::sqrt(c.gravity[0] * c.gravity[0] + c.gravity[1] * c.gravity[1] + c.gravity[2] * c.gravity[2]);
+    const int fluid_every = int(std::lround(c.dt / update->dt));
+    if (every_ == 0) every_ = fluid_every;
+    if (every_ % fluid_every != 0)
+      error->fix_error(FLERR, this, format("keyword 'every' value %d is not a multiple of fix %s's %d DEM steps per "
+                                           "fluid step: the pressure would be sampled between fluid steps",
+                                           every_, fluid_id_.c_str(), fluid_every).c_str());
+  }
+  if (every_ == 0)
+    error->fix_error(FLERR, this, "give 'every N' (DEM steps between samples) or 'fluid ID' (sample each fluid step)");
+  if (g_ == 0) g_ = 9.81;
+  for (auto [key, value] : {std::pair{"envelope_every", envelope_every_}, std::pair{"maps_every", maps_every_}})
+    if (value % every_ != 0)
+      error->fix_error(FLERR, this, format("keyword '%s' value %d is not a multiple of every = %d", key, value, every_).c_str());
+  if (maps_every_ > 0 && !fluid_fix_)
+    error->fix_error(FLERR, this, "keyword 'maps_every' needs the fluid (keyword 'fluid ID')");
+
+  // The grains' mean mass, density and diameter, once.
+  double local[4] = {0, 0, 0, 0}, sum[4];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double r = atom->radius[i];
+    local[0] += 1, local[1] += atom->rmass[i], local[2] += 4.0 / 3.0 * kPi * r * r * r, local[3] += 2 * r;
+  }
+  MPI_Allreduce(local, sum, 4, MPI_DOUBLE, MPI_SUM, world);
+  if (sum[0] == 0) error->fix_error(FLERR, this, format("group '%s' holds no grain", group->names[igroup]).c_str());
+  if (n_grains_ == 0) n_grains_ = sum[0];
+  check_grain_count(sum[0]);
+  m_mean_ = sum[1] / sum[0], rho_p_ = sum[1] / sum[2];
+  if (D_ == 0) D_ = sum[3] / sum[0];
+  if (!(rho_p_ > rho_))
+    error->fix_error(FLERR, this, format("the grains' density %g kg/m3 is not above the fluid's %g: no collapse under "
+                                         "gravity", rho_p_, rho_).c_str());
+
+  envelope_.assign(std::size_t(std::ceil((domain->boxhi[0] - 0.0) / (bin_D_ * D_))), 0.0);
+  counts_.resize(comm->nprocs), offsets_.resize(comm->nprocs);
+  if (!series_) {
+    const long resume = restored_ ? long(update->ntimestep) : -1;
+    series_ = std::make_unique<TimeSeries>(world, prefix_ + "series.csv",
+        std::vector<std::string>{"t_star", "front_m", "front_star", "E_kx_J", "E_kx_star", "P_b_Pa", "P_b_star",
+                                 "v_max_star", "grains"}, resume);
+    std::vector<std::string> columns{"t_star"};
+    for (std::size_t k = 0; k < envelope_.size(); ++k) columns.push_back(format("h_%.4gD", (k + 0.5) * bin_D_));
+    if (envelope_every_ > 0) envelope_file_ = std::make_unique<TimeSeries>(world, prefix_ + "envelope.csv", columns, resume);
+  }
+}
+
+void FixCollapseDiagnostics::setup(int) {
+  if (last_sample_ != update->ntimestep) sample();
+}
+
+void FixCollapseDiagnostics::end_of_step() {
+  if (update->ntimestep % every_ == 0) sample();
+}
+
+double FixCollapseDiagnostics::t_star() const { return update->get_cur_time() / std::sqrt(D_ / g_); }
+
+// A grain lost (left the box) or duplicated stops the run, naming the counts.
+void FixCollapseDiagnostics::check_grain_count(double count) const {
+  if (count != n_grains_)
+    error->all(FLERR, format("Fix collapse/diagnostics (id %s): group '%s' holds %.0f grains at step " BIGINT_FORMAT
+                             ", %.0f at the start: grains were %s (a grain leaving a non-periodic box is deleted by "
+                             "LIGGGHTS)", id, group->names[igroup], count, update->ntimestep, n_grains_,
+                             count < n_grains_ ? "lost" : "created").c_str());
+}
+
+// Step 1: every grain's x, y, r on every rank; E_kx and the largest speed.
+void FixCollapseDiagnostics::measure_grains() {
+  local_.clear();
+  double sums[2] = {0, 0}, v2_max = 0;  // count, sum of m u_x^2 / 2
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double* v = atom->v[i];
+    local_.insert(local_.end(), {atom->x[i][0], atom->x[i][1], atom->radius[i]});
+    sums[0] += 1, sums[1] += 0.5 * atom->rmass[i] * v[0] * v[0];
+    v2_max = std::max(v2_max, v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  }
+  double total[2];
+  MPI_Allreduce(sums, total, 2, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, &v2_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  check_grain_count(total[0]);
+  const int mine = int(local_.size());
+  MPI_Allgather(&mine, 1, MPI_INT, counts_.data(), 1, MPI_INT, world);
+  int n = 0;
+  for (int r = 0; r < comm->nprocs; ++r) offsets_[r] = n, n += counts_[r];
+  all_.resize(n);
+  MPI_Allgatherv(local_.data(), mine, MPI_DOUBLE, all_.data(), counts_.data(), offsets_.data(), MPI_DOUBLE, world);
+  grains_.resize(n / 3);
+  for (int k = 0; k < n / 3; ++k) grains_[k] = {all_[3 * k], all_[3 * k + 1], all_[3 * k + 2]};
+  ekx_ = total[1] / total[0];
+  v_max_ = std::sqrt(v2_max);
+}
+
+void FixCollapseDiagnostics::sample() {
+  last_sample_ = update->ntimestep;
+  measure_grains();
+  const double t = update->get_cur_time(), ts = t_star(), mgD = m_mean_ * g_ * D_;
+  const double pressure_scale = (rho_p_ - rho_) * g_ * H_o_;
+  front_ = front_of_mass(grains_, gap_D_ * D_);
+  ekx_max_ = std::max(ekx_max_, ekx_);
+  if (fluid_fix_) {
+    pb_ = spanwise_pressure_at(fluid_fix_->fluid()->solver(), probe_x_ * R_o_, probe_y_ * D_);
+    if (std::fabs(pb_) > std::fabs(pb_max_)) pb_max_ = pb_;
+  }
+  series_->append(long(update->ntimestep), t,
+                  {ts, front_, (front_ - R_o_) / R_o_, ekx_, ekx_ / mgD, pb_, pb_ / pressure_scale,
+                   v_max_ / std::sqrt(g_ * D_), n_grains_});
+  t_series_.push_back(t), front_series_.push_back(front_);
+
+  const bigint step = update->ntimestep;
+  if (envelope_file_ && step % envelope_every_ == 0) {
+    outer_envelope(grains_, bin_D_ * D_, envelope_);
+    std::vector<double> row{ts};
+    row.insert(row.end(), envelope_.begin(), envelope_.end());
+    envelope_file_->append(long(step), t, row);
+  }
+  if (maps_every_ > 0 && step % maps_every_ == 0) write_pressure_map();
+
+  // Step 4: the rest test.
+  if (v_max_ < rest_speed_ * std::sqrt(g_ * D_)) {
+    if (rest_since_ < 0) rest_since_ = ts;
+    if (!resting_ && ts - rest_since_ >= rest_time_) at_rest();
+  } else {
+    rest_since_ = -1, resting_ = false;
+  }
+}
+
+// The deposit and the front speed, once every grain has rested rest_time.
+void FixCollapseDiagnostics::at_rest() {
+  resting_ = true;
+  outer_envelope(grains_, bin_D_ * D_, envelope_);
+  deposit_ = deposit_of(envelope_, bin_D_ * D_, D_, R_o_);
+  front_speed_ = front_speed(t_series_, front_series_, R_o_, front_);
+  const CollapseTimes T = collapse_times(H_o_, rho_p_, rho_, mu_, g_);
+  const double t_unit = std::sqrt(D_ / g_);
+  std::string text;
+  auto add = [&](const char* key, double value, const char* what) { text += format("%-18s %.6g   # %s\n", key, value, what); };
+  add("t_rest_star", rest_since_, "t sqrt(g/D) since which every grain is slower than rest_speed");
+  add("R_inf_m", front_, "deposit length: front of the connected mass, from the wall x = 0 (m)");
+  add("R_inf_over_R_o", front_ / R_o_, "R_inf / R_o");
+  add("runout_star", (front_ - R_o_) / R_o_, "(R_inf - R_o) / R_o");
+  add("H_inf_m", deposit_.height, "deposit height: highest envelope bin (m)");
+  add("H_inf_over_R_o", deposit_.height / R_o_, "H_inf / R_o");
+  add("H_inf_over_H_o", deposit_.height / H_o_, "H_inf / H_o");
+  add("plateau_over_D", deposit_.plateau / D_, "length from the wall with h >= H_inf - D/2, in D");
+  add("trapezoid", deposit_.trapezoid ? 1 : 0, "1: trapezoid (plateau >= max(0.2 R_o, 3 D)), 0: triangle");
+  add("angle_deg", deposit_.angle_deg, "static avalanche angle: fit of h over 0.2-0.8 H_inf past the plateau");
+  add("angle_bins", deposit_.slope_bins, "envelope bins in that fit");
+  add("E_kx_max_star", ekx_max_ / (m_mean_ * g_ * D_), "max over time of mean(m u_x^2 / 2) / (m g D)");
+  add("P_b_max_star", pb_max_ / ((rho_p_ - rho_) * g_ * H_o_), "signed P_b of largest |P_b|, over (rho_p - rho) g H_o");
+  add("front_speed_m_s", front_speed_, "slope of x_front(t) while the run-out is 0.2-0.8 of the final one");
+  add("front_speed_sqrt_gD", front_speed_ / std::sqrt(g_ * D_), "front speed / sqrt(g D)");
+  add("T_v_s", T.viscous, "18 mu / (Delta rho g H_o)");
+  add("T_i_s", T.inertial, "sqrt(rho H_o / (2 Delta rho g))");
+  add("T_ff_s", T.free_fall, "sqrt(2 rho_p H_o / (Delta rho g))");
+  add("front_speed_R_o_per_T_v", front_speed_ * T.viscous / R_o_, "front speed in R_o / T_v");
+  add("front_speed_R_o_per_T_i", front_speed_ * T.inertial / R_o_, "front speed in R_o / T_i");
+  add("front_speed_R_o_per_T_ff", front_speed_ * T.free_fall / R_o_, "front speed in R_o / T_ff");
+  add("grains", n_grains_, "grains in the group");
+  add("D_m", D_, "mean grain diameter (m)");
+  add("t_unit_s", t_unit, "sqrt(D/g) (s)");
+  if (comm->me == 0) {
+    std::ofstream out(prefix_ + "deposit.txt");
+    out << "# fix collapse/diagnostics: the deposit at rest (doc/fix_collapse_diagnostics.md)\n" << text;
+    if (!out) error->one(FLERR, ("Fix collapse/diagnostics: cannot write " + prefix_ + "deposit.txt").c_str());
+  }
+  say(format("collapse/diagnostics: every grain slower than %g sqrt(gD) since t sqrt(g/D) = %.4g: at rest. R_inf/R_o = "
+             "%.4g, H_inf/R_o = %.4g, %s, angle %.3g deg, E_kx^max/(m g D) = %.4g, front speed %.3g R_o/T_v",
+             rest_speed_, rest_since_, front_ / R_o_, deposit_.height / R_o_,
+             deposit_.trapezoid ? "trapezoid" : "triangle", deposit_.angle_deg, ekx_max_ / (m_mean_ * g_ * D_),
+             front_speed_ * T.viscous / R_o_));
+}
+
+void FixCollapseDiagnostics::write_pressure_map() const {
+  std::vector<double> envelope(envelope_.size()), x(envelope_.size());
+  std::vector<GrainExtent> grains = grains_;
+  outer_envelope(grains, bin_D_ * D_, envelope);
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] = (k + 0.5) * bin_D_ * D_;
+  const std::string path = format("%spressure_%ld.h5", prefix_.c_str(), long(update->ntimestep));
+  try {
+    write_spanwise_pressure(path, fluid_fix_->fluid()->solver(),
+                            {{"envelope_x", x}, {"envelope_h", envelope}, {"t_star", {t_star()}},
+                             {"pressure_scale_Pa", {(rho_p_ - rho_) * g_ * H_o_}}});
+  } catch (const std::exception& e) {
+    error->all(FLERR, format("Fix collapse/diagnostics (id %s): %s", id, e.what()).c_str());
+  }
+}
+
+void FixCollapseDiagnostics::say(const std::string& line) const {
+  if (comm->me != 0) return;
+  if (screen) std::fprintf(screen, "%s\n", line.c_str());
+  if (logfile) std::fprintf(logfile, "%s\n", line.c_str());
+}
+
+// 1 t sqrt(g/D), 2 (x_front - R_o)/R_o, 3 E_kx/(m g D), 4 its maximum,
+// 5 P_b/(Delta rho g H_o), 6 its signed maximum, 7 largest speed/sqrt(g D),
+// 8 at rest (1/0), 9 R_inf/R_o and 10 H_inf/R_o at rest (0 before).
+double FixCollapseDiagnostics::compute_vector(int index) {
+  const double mgD = m_mean_ * g_ * D_, p = (rho_p_ - rho_) * g_ * H_o_;
+  switch (index) {
+    case 0: return t_star();
+    case 1: return (front_ - R_o_) / R_o_;
+    case 2: return ekx_ / mgD;
+    case 3: return ekx_max_ / mgD;
+    case 4: return pb_ / p;
+    case 5: return pb_max_ / p;
+    case 6: return v_max_ / std::sqrt(g_ * D_);
+    case 7: return resting_ ? 1.0 : 0.0;
+    case 8: return resting_ ? front_ / R_o_ : 0.0;
+    default: return resting_ ? deposit_.height / R_o_ : 0.0;
+  }
+}
+
+// Restart: the maxima, the rest clock and the front series (for the front speed).
+void FixCollapseDiagnostics::write_restart(FILE* fp) {
+  if (comm->me != 0) return;
+  std::vector<double> list{kStateVersion, ekx_max_, pb_max_, rest_since_, double(n_grains_), double(t_series_.size())};
+  list.insert(list.end(), t_series_.begin(), t_series_.end());
+  list.insert(list.end(), front_series_.begin(), front_series_.end());
+  const int size = int(list.size() * sizeof(double));
+  std::fwrite(&size, sizeof(int), 1, fp);
+  std::fwrite(list.data(), sizeof(double), list.size(), fp);
+}
+
+void FixCollapseDiagnostics::restart(char* buf) {
+  const double* list = reinterpret_cast<const double*>(buf);
+  if (list[0] != kStateVersion)
+    error->fix_error(FLERR, this, format("restart file holds state version %g, this build reads %g", list[0],
+                                         kStateVersion).c_str());
+  ekx_max_ = list[1], pb_max_ = list[2], rest_since_ = list[3], n_grains_ = list[4];
+  const std::size_t n = std::size_t(list[5]);
+  t_series_.assign(list + 6, list + 6 + n);
+  front_series_.assign(list + 6 + n, list + 6 + 2 * n);
+  restored_ = true;
+}
+
+}  // namespace gibm

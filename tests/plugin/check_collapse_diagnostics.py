@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""fix collapse/diagnostics on collapse_diagnostics_scene.in: every sample's
+front, E_kx and envelope against the exact values of grains moving at constant
+velocity; a lost grain stops the run naming the counts; each bad keyword
+stops it with a message naming the keyword.
+
+Usage: check_collapse_diagnostics.py --driver gibm_liggghts --input scene.in
+           [--mpiexec mpiexec] [--np 1]
+"""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+R, RHO = 0.005, 2500.0
+M = RHO * 4.0 / 3.0 * math.pi * R ** 3
+D, G, R_O = 2 * R, 9.81, 0.02
+
+
+def run(args, workdir, extra_vars):
+    cmd = [args.mpiexec, "--oversubscribe", "--allow-run-as-root", "-np", str(args.np), args.driver,
+           "-in", args.input, "-echo", "none", "-log", "log.liggghts"] + extra_vars
+    return subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, errors="replace", timeout=60)
+
+
+def check_values(workdir, failures):
+    with open(os.path.join(workdir, "collapse_series.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if [int(r["step"]) for r in rows] != list(range(0, 101, 10)):
+        failures.append("series steps %s, expected 0, 10, ..., 100" % [r["step"] for r in rows])
+    for r in rows:
+        t = float(r["time"])
+        front = 0.015 + 0.1 * t + R  # grain 2's right edge; grain 4 is 4 D ahead
+        ekx = 0.5 * M * (2 * 0.1 ** 2 + 0.02 ** 2) / 4
+        checks = [("front_m", front), ("front_star", (front - R_O) / R_O), ("E_kx_J", ekx),
+                  ("E_kx_star", ekx / (M * G * D)), ("v_max_star", 0.1 / math.sqrt(G * D)), ("grains", 4),
+                  ("t_star", t / math.sqrt(D / G)), ("P_b_Pa", 0.0)]
+        for key, want in checks:
+            got = float(r[key])
+            if abs(got - want) > 1e-12 * max(1.0, abs(want)):
+                failures.append("step %s: %s = %.15g, expected %.15g" % (r["step"], key, got, want))
+    with open(os.path.join(workdir, "collapse_envelope.csv")) as f:
+        env = list(csv.DictReader(f))
+    if [int(r["step"]) for r in env] != [0, 50, 100]:
+        failures.append("envelope steps %s, expected 0, 50, 100" % [r["step"] for r in env])
+    for r in env:
+        t = float(r["time"])
+        want = {"h_0.5D": 0.005 + R, "h_1.5D": 0.015 + 0.05 * t + R, "h_6.5D": 0.005 + R, "h_2.5D": 0.0}
+        for key, value in want.items():
+            if abs(float(r[key]) - value) > 1e-12:
+                failures.append("envelope step %s: %s = %s, expected %.15g" % (r["step"], key, r[key], value))
+    if os.path.exists(os.path.join(workdir, "collapse_deposit.txt")):
+        failures.append("collapse_deposit.txt written although the grains move")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--driver", required=True)
+    p.add_argument("--input", required=True)
+    p.add_argument("--mpiexec", default="mpiexec")
+    p.add_argument("--np", type=int, default=1)
+    args = p.parse_args()
+    args.input = os.path.abspath(args.input)
+    args.driver = os.path.abspath(args.driver)
+    failures = []
+    with tempfile.TemporaryDirectory() as tmp:
+        res = run(args, tmp, [])
+        if res.returncode != 0:
+            failures.append("clean scene failed: " + (res.stdout + res.stderr)[-800:])
+        else:
+            check_values(tmp, failures)
+    # Grains at rest: the deposit file after rest_time, with the front of the mass.
+    with tempfile.TemporaryDirectory() as tmp:
+        res = run(args, tmp, ["-var", "still", "1", "-var", "rest_time", "0.1"])
+        deposit = os.path.join(tmp, "collapse_deposit.txt")
+        if res.returncode != 0 or not os.path.exists(deposit):
+            failures.append("still scene: exit %d, no deposit file" % res.returncode)
+        else:
+            values = {l.split()[0]: float(l.split()[1]) for l in open(deposit) if not l.startswith("#")}
+            for key, want in [("R_inf_m", 0.02), ("H_inf_m", 0.02), ("grains", 4), ("trapezoid", 0)]:
+                if abs(values.get(key, float("nan")) - want) > 1e-12:
+                    failures.append("deposit %s = %s, expected %g" % (key, values.get(key), want))
+            if "at rest" not in res.stdout:
+                failures.append("still scene: no 'at rest' line on the screen")
+    # A lost grain and each bad keyword: a non-zero exit and a message that names the cause.
+    bad = [
+        (["-var", "lose", "1"], "grains were lost"),
+        (["-var", "extra", "bogus 1"], "unknown keyword 'bogus'"),
+        (["-var", "extra", "bin 1 bin 2"], "keyword 'bin' is given twice"),
+        (["-var", "extra", "bin -1"], "keyword 'bin' value '-1' must be a number > 0"),
+        (["-var", "extra", "maps_every 4294967306"], "keyword 'maps_every' value '4294967306' must be a whole number"),
+        (["-var", "env_every", "15"], "keyword 'envelope_every' value 15 is not a multiple of every = 10"),
+        (["-var", "extra", "maps_every 10"], "keyword 'maps_every' needs the fluid"),
+        (["-var", "extra", "fluid nosuchfix"], "keyword 'fluid' names unknown fix 'nosuchfix'"),
+        (["-var", "extra", "fluid integrate"], "is a fix nve/sphere, not a fix ibm/fluid"),
+        (["-var", "extra", "probe 0.8"], "keyword 'probe' needs 2 value(s)"),
+        (["-var", "extra", "file"], "keyword 'file' needs 1 value(s)"),
+    ]
+    for extra, message in bad:
+        with tempfile.TemporaryDirectory() as tmp:
+            res = run(args, tmp, extra)
+            text = res.stdout + res.stderr
+            if os.path.exists(os.path.join(tmp, "log.liggghts")):
+                text += open(os.path.join(tmp, "log.liggghts"), errors="replace").read()
+            if res.returncode == 0 or message not in text:
+                failures.append("%s: exit %d, expected a message with '%s'; got: %s"
+                                % (" ".join(extra), res.returncode, message, text[-400:].replace("\n", " | ")))
+    for f in failures:
+        print("FAIL:", f)
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
