@@ -1,5 +1,5 @@
 // Fluid benchmark: wall time per step, ns per cell per step, memory per cell
-// and the FFT share of the step, for the grids of issue 2.
+// and the FFT share of the step, for the benchmark grids (channel, box, simulation 1).
 // Usage: mpirun -np N bench_fluid <channel|box|sim1> <implicit|explicit> [steps]
 #include <mpi.h>
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fluid benchmark of issue 2: s/step, ns/cell/step, memory per cell, FFT share,
+# Fluid benchmark: s/step, ns/cell/step, memory per cell, FFT share,
 # on the 256x128x32 channel (explicit and implicit diffusion), the 128^3
 # periodic box and the paper's simulation-1 box, with 1 and 2 ranks.
 # Usage: scripts/bench_fluid.sh [build folder] [steps]

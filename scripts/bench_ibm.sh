@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cost of the immersed boundary next to the fluid step (issue 4): 300 and
+# Cost of the immersed boundary next to the fluid step: 300 and
 # 3000 spheres at D/dx = 10, 1 and 2 ranks; then 300 spheres in a 3x longer box.
 # Usage: scripts/bench_ibm.sh [build folder] [steps]
 set -euo pipefail

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Stokes drag of simple cubic arrays at D/dx = 10 and 16 (the same two solid
-# fractions), error against wall time (issue 4). About 10 minutes on 2 ranks.
+# fractions), error against wall time. About 10 minutes on 2 ranks.
 # Usage: scripts/ibm_drag_resolution.sh [build folder] [ranks]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)

@@ -9,14 +9,18 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../common/liggghts_exe.sh"
 a=${1:-0.5}; W_D=${2:-2}; shift $(( $# < 2 ? $# : 2 ))
 name="column_a${a}_W${W_D}"   # or the value of -var out
+R_o_D=16                      # or the value of -var R_o_D
 args=("$@")
 for ((k = 0; k + 2 < ${#args[@]}; ++k)); do
   [[ "${args[k]}" == -var && "${args[k+1]}" == out ]] && name=${args[k+2]}
+  [[ "${args[k]}" == -var && "${args[k+1]}" == R_o_D ]] && R_o_D=${args[k+2]}
 done
-out="$repo/runs/column_generation"
+out="$runs/column_generation"
 mkdir -p "$out" && cd "$out"
 echo "column a = $a, W = $W_D D with $LIGGGHTS on $NP ranks, in $out"
 run_liggghts -in "$here/column_generation.in" -var cases "$repo/cases" \
   -var a "$a" -var W_D "$W_D" -log "log_$name.liggghts" -echo none "$@" | grep -a -E "^(stage|column)|ERROR"
 R_o=$(grep -a "^column:" "log_$name.liggghts" | sed 's/.*R_o = \([^ ]*\) m.*/\1/')
-/usr/bin/python3 "$repo/scripts/packing_fraction.py" "$name.dump" --R_o "$R_o" | tee "packing_$name.txt"
+# the control volume 2 D inside the walls, 1 D for a column shorter than 12 D
+margin=$(awk -v r="$R_o_D" 'BEGIN { print (r < 12) ? 1 : 2 }')
+/usr/bin/python3 "$repo/scripts/packing_fraction.py" "$name.dump" --R_o "$R_o" --margin "$margin" | tee "packing_$name.txt"

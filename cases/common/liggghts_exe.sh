@@ -12,6 +12,8 @@ if [[ -z "${LIGGGHTS:-}" ]]; then
   fi
 fi
 NP=${NP:-2}
+# RUNS=<folder> (default runs/ at the top of the repository) takes every output.
+runs=${RUNS:-$repo/runs}
 run_liggghts() {
   mpirun --oversubscribe --allow-run-as-root --bind-to none -np "$NP" "$LIGGGHTS" "$@"
 }
@@ -19,7 +21,7 @@ run_liggghts() {
 # W_D D, generated first when missing (narrow columns are poured with mu = 1.0
 # to reach phi_i = 0.60: ../README.md).
 column_for() {
-  local column="$repo/runs/column_generation/column_a$1_W$2.data"
+  local column="$runs/column_generation/column_a$1_W$2.data"
   local mu_settle
   mu_settle=$(awk -v w="$2" 'BEGIN { print (w < 3) ? 1.0 : 0.25 }')
   [[ -f "$column" ]] || "$repo/cases/column_generation/run.sh" "$1" "$2" -var mu_settle "$mu_settle" >&2

@@ -10,7 +10,7 @@ source "$here/../common/liggghts_exe.sh"
 # create energy (../README.md, "Periodic width").
 a=${1:-0.5}; W_D=${2:-2.1}; shift $(( $# < 2 ? $# : 2 ))
 column=$(column_for "$a" "$W_D")
-out="$repo/runs/dry_collapse_a${a}_W${W_D}"
+out="$runs/dry_collapse_a${a}_W${W_D}"
 mkdir -p "$out" && cd "$out"
 echo "dry collapse a = $a, W = $W_D D with $LIGGGHTS on $NP ranks, in $out"
 start=$(date +%s)

@@ -17,15 +17,16 @@ source "$here/../common/liggghts_exe.sh"
 [[ "$(basename "$LIGGGHTS")" == gibm_liggghts ]] || LIGGGHTS="$repo/build/liggghts_plugin/gibm_liggghts"
 a=0.5 W=2.1 R_o=8
 name="column_a${a}_W${W}_R${R_o}"
-column="$repo/runs/column_generation/$name.data"
+column="$runs/column_generation/$name.data"
 start=$(date +%s)
+mkdir -p "$runs/column_generation"
 if [[ ! -f "$column" ]]; then
   echo "reduced collapse: pouring the column ($name) on $NP ranks"
   "$repo/cases/column_generation/run.sh" "$a" "$W" -var R_o_D "$R_o" -var mu_settle 1.0 -var out "$name" \
-    > "$repo/runs/column_generation/$name.out"
-  tail -n 8 "$repo/runs/column_generation/$name.out"
+    > "$runs/column_generation/$name.out"
+  tail -n 8 "$runs/column_generation/$name.out"
 fi
-out="$repo/runs/reduced_collapse"
+out=${OUT:-$runs/reduced_collapse}
 mkdir -p "$out" && cd "$out"
 echo "reduced collapse: the column collapses in the fluid on $NP ranks, in $out (progress: fluid step, t, ETA to t_end)"
 run_liggghts -in "$repo/cases/wet_collapse/wet_collapse.in" -var cases "$repo/cases" -var column "$column" \

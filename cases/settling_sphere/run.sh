@@ -1,5 +1,5 @@
 #!/bin/bash
-# The settling check at D/dx = 10 (issue 5: terminal velocity within 5 % of a
+# The settling check at D/dx = 10 (terminal velocity within 5 % of a
 # drag correlation with wall correction, rho_p/rho = 7.84 and 1.16), with
 # nu dt/dx^2 = 0.36 in both. Usage: run.sh [build dir] [ranks]. ~5 min per
 # ratio on one core of the development machine.

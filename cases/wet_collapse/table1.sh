@@ -27,12 +27,12 @@ case "$sim" in
   *) echo "table1.sh: simulation '$sim' is not one of Table 1's 1-6" >&2; exit 2 ;;
 esac
 if [[ "$sim" == 6 ]]; then
-  column="$repo/runs/column_generation/loose_column_a${a}_W${W}.data"
+  column="$runs/column_generation/loose_column_a${a}_W${W}.data"
   [[ -f "$column" ]] || "$repo/cases/column_generation/loose.sh" "$a" "$W" >&2
 else
   column=$(column_for "$a" "$W")
 fi
-out="$repo/runs/wet_collapse_sim$sim"
+out="$runs/wet_collapse_sim$sim"
 mkdir -p "$out" && cd "$out"
 echo "Table 1 simulation $sim: a = $a, W = $W D, L x H = $L D x $H D, D/dx = $per_D, $NP ranks, in $out"
 start=$(date +%s)

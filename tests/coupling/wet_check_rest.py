@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """A grain settling onto the bottom wall at low Stokes number comes to rest
-without bouncing (issue 5), through fix ibm/fluid, the contact model and fix
+without bouncing, through fix ibm/fluid, the contact model and fix
 lubrication (wall_impact.in, released h D above the wall, run on for --hold
 fluid steps once it rests).
 

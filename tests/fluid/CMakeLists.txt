@@ -1,4 +1,4 @@
-# Tests of the Navier-Stokes core (issue 2): exact solvers, analytic flows,
+# Tests of the Navier-Stokes core: exact solvers, analytic flows,
 # published benchmarks, rank-count independence.
 gibm_add_test(NAME test_poisson_fft SOURCES test_poisson_fft.cpp LIBS gibm_fluid RANKS 1 2 3 TIMEOUT 120)
 gibm_add_test(NAME test_analytic_flows SOURCES test_analytic_flows.cpp LIBS gibm_fluid RANKS 1 2 3 TIMEOUT 300)

@@ -1,4 +1,4 @@
-# Immersed boundary in the flow (issue 4): forcing, force and torque.
+# Immersed boundary in the flow: forcing, force and torque.
 gibm_add_test(NAME ibm_forces SOURCES test_ibm_forces.cpp LIBS gibm_fluid RANKS 1 2 3 TIMEOUT 300)
 # The long accuracy runs (steady Stokes flow, settling) run on 2 ranks: rank
 # independence is ibm_forces' business.

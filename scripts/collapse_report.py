@@ -1,0 +1,252 @@
+#!/usr/bin/python3
+"""Report of collapse runs beside the paper: the figures (collapse_figures.py),
+OUTDIR/report.md and OUTDIR/summary.csv (one row per run).
+
+Usage: collapse_report.py --run LABEL=DIR [--run ...] -o OUTDIR [--title TEXT] [--notes FILE.md]
+
+The paper's values are those of its Table 1 and of its text (sects. 3.1-3.3);
+where the paper states nothing for a simulation the paper column says n/a.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+sys.dont_write_bytecode = True   # no cache folder beside the scripts
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import collapse_figures as cf  # noqa: E402
+
+# Table 1: a, N_g, L/D, W/D, H_o/D, N_x and E_kx^max/(m g D) of simulations 1-6.
+PAPER_NG = {1: 327, 2: 327, 3: 798, 4: 665, 5: 985, 6: 318}
+PAPER_W_D = {1: 2, 2: 2, 3: 5, 4: 2, 5: 2, 6: 2}
+PAPER_L_D = {1: 66, 4: 98, 5: 88}
+PAPER_NX = {1: 512, 4: 800, 5: 688}
+PAPER_NZ = {1: 22, 2: 42, 3: 52, 4: 27, 5: 22, 6: 22}
+PAPER_PER_D = {1: 10, 2: 20, 3: 10, 4: 10, 5: 10, 6: 10}
+PAPER_EKX = {1: 0.023, 2: 0.020, 3: 0.015, 4: 0.082, 5: 0.452, 6: 0.032}
+# Text: sim 3 deposit 25 D x 8 D trapezoid (3.1.2); sims 1/6 trapezoid/triangle, angle ~26 deg,
+# P_b^max negative/positive, loose 10 % longer (3.3); front speed ~1e-3 R_o/T_v for a = 0.5, 1, 1.5 (3.2).
+PAPER_R_INF = {3: 25 / 16}
+PAPER_H_INF = {3: 8 / 16}
+PAPER_SHAPE = {1: "trapezoid", 3: "trapezoid", 6: "triangle"}
+PAPER_ANGLE = {1: 26.0, 6: 26.0}
+PAPER_SPEED = {1: 1e-3, 4: 1e-3, 5: 1e-3}
+PAPER_PB_SIGN = {1: "negative", 6: "positive"}
+PAPER_LOOSE_LONGER_PCT = 10.0
+
+CAPTIONS = {
+    "fig3_envelopes.png": "Fig. 3: outer envelope h/D vs x/D, t sqrt(g/D) = 0 to 37.2 every 2.48.",
+    "fig4_fronts.png": "Fig. 4: front (x_front - R_o)/R_o vs t sqrt(g/D); a: sim 1 vs 2, b: sim 1 vs 3.",
+    "fig5_fronts_scaled.png": "Fig. 5: front vs t/T_v, t/T_i, t/T_ff for the aspect ratios (sims 1, 4, 5).",
+    "fig6_deposit_vs_a.png": "Fig. 6: deposit height H_inf/R_o and length R_inf/R_o vs a.",
+    "fig7_shapes.png": "Fig. 7: deposit shapes in the (phi_i, a) plane (triangle / trapezoid).",
+    "fig8_dense_loose.png": "Fig. 8: front vs t/T_v, dense (sim 1) and loose (sim 6).",
+    "fig9_pressure_maps.png": "Fig. 9: spanwise-mean pressure / ((rho_p - rho) g H_o) with the envelope.",
+    "fig10_basal_pressure.png": "Fig. 10 b, c: basal pore pressure vs t/T_v; signed P_b^max vs phi_i.",
+}
+
+
+def fmt(v):
+    """3 significant digits; integers as such; n/a for missing or nan."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "n/a"
+    if isinstance(v, str):
+        return v
+    if isinstance(v, int) or (isinstance(v, float) and v.is_integer()):
+        return "%d" % v
+    return g3(v)
+
+
+def g3(v):
+    """3 significant digits, without an exponent from 1e-3 to 1e6."""
+    r = float("%.3g" % v)
+    if r != 0 and 1e-3 <= abs(r) < 1e6:
+        digits = 2 - int(math.floor(math.log10(abs(r))))
+        return "%.*f" % (digits, r) if digits > 0 else "%d" % r
+    return "%.3g" % v
+
+
+def num(text):
+    v = cf.to_float(text)
+    return v if math.isfinite(v) else None
+
+
+def summary(r):
+    """The per-run values of the tables and of summary.csv."""
+    i, dep, pack = r.info, r.dep, r.pack
+    L, W, per_D, ny = num(i.get("L_D")), num(i.get("W_D")), num(i.get("per_D")), num(i.get("ny"))
+    cells = "%d x %d x %d" % (round(L * per_D), ny, round(W * per_D)) if None not in (L, W, per_D, ny) else None
+    g = r.s.get("grains")
+    g = g[cf.np.isfinite(g)] if g is not None else []
+    n_g = int(g[-1]) if len(g) else (int(dep["grains"]) if cf.finite(dep.get("grains")) else
+                                     (int(pack["N_g"]) if cf.finite(pack.get("N_g")) else None))
+    ekx = dep.get("E_kx_max_star")
+    ekx = ekx if cf.finite(ekx) else (float(cf.np.nanmax(r.s["E_kx_star"])) if "E_kx_star" in r.s else None)
+    trap = dep.get("trapezoid")
+    wall = num(i.get("wall_s"))
+    return {
+        "label": r.label, "sim": r.sim, "a": r.a, "W_D": W, "L_D": L, "H_D": num(i.get("H_D")),
+        "per_D": per_D, "cells": cells, "N_g": n_g, "N_g_paper": PAPER_NG.get(r.sim),
+        "phi_control_volume": pack.get("phi_cv"), "phi_grain_volume": pack.get("phi_gv"),
+        "ranks": num(i.get("ranks")), "wall_min": wall / 60 if wall is not None else None,
+        "at_rest": 1 if dep else 0, "t_rest_star": dep.get("t_rest_star"),
+        "t_end_star": float(cf.np.nanmax(r.s["t_star"])), "E_kx_max_star": ekx,
+        "R_inf_over_R_o": dep.get("R_inf_over_R_o"), "H_inf_over_R_o": dep.get("H_inf_over_R_o"),
+        "R_inf_m": dep.get("R_inf_m"), "runout_star": dep.get("runout_star"),
+        "shape": None if not cf.finite(trap) else ("trapezoid" if trap > 0.5 else "triangle"),
+        "angle_deg": dep.get("angle_deg"), "front_speed_R_o_per_T_v": dep.get("front_speed_R_o_per_T_v"),
+        "P_b_max_star": r.pb_max(), "P_b_max_smoothed_star": r.pb_max_smoothed(), "T_v_s": r.T["T_v_s"], "R_o_m": r.R_o, "D_m": r.D,
+        "machine": i.get("machine"),
+    }
+
+
+def sign_word(v):
+    return None if not cf.finite(v) else ("negative" if v < 0 else "positive" if v > 0 else "zero")
+
+
+def diff(ours, paper, points=False):
+    """Relative difference (ours - paper)/|paper| in %, or in percentage points; words compared as such."""
+    if ours is None or paper is None or (isinstance(ours, float) and not math.isfinite(ours)):
+        return "n/a"
+    if isinstance(paper, str):
+        return "same" if ours == paper else "differs"
+    if points:
+        return "%+.3g points" % (ours - paper)
+    return "%+.3g %%" % (100 * (ours - paper) / abs(paper))
+
+
+def comparison_rows(runs, sums):
+    """Rows (quantity, sim, ours, paper, difference) of the table 'ours beside the paper'."""
+    rows = []
+    spec = [("E_kx^max/(m g D)", "E_kx_max_star", PAPER_EKX), ("R_inf/R_o", "R_inf_over_R_o", PAPER_R_INF),
+            ("H_inf/R_o", "H_inf_over_R_o", PAPER_H_INF), ("deposit shape", "shape", PAPER_SHAPE),
+            ("static angle (deg)", "angle_deg", PAPER_ANGLE),
+            ("front speed (R_o/T_v)", "front_speed_R_o_per_T_v", PAPER_SPEED),
+            ("P_b^max sign", "P_b_max_star", PAPER_PB_SIGN),
+            ("P_b^max sign, 1 sqrt(D/g) running mean", "P_b_max_smoothed_star", PAPER_PB_SIGN)]
+    for name, key, paper in spec:
+        for r, s in zip(runs, sums):
+            who = r.label if r.label == "sim%s" % r.sim else ("%s (sim %s)" % (r.label, r.sim) if r.sim else r.label)
+            ours = s[key]
+            if key.startswith("P_b_max"):
+                shown = "%s (%s)" % (sign_word(ours), fmt(ours)) if cf.finite(ours) else "n/a"
+                ours = sign_word(ours)
+            else:
+                shown = fmt(ours)
+            if not s["at_rest"] and shown != "n/a":
+                shown += " (so far, not at rest)"
+            p = paper.get(r.sim)
+            rows.append((name, who, shown, fmt(p), diff(ours, p)))
+    dense, loose = cf.by_sim(runs, 1), cf.by_sim(runs, 6)
+    ours = None
+    if dense and loose and cf.finite(dense[0].dep.get("R_inf_m")) and cf.finite(loose[0].dep.get("R_inf_m")):
+        ours = 100 * (loose[0].dep["R_inf_m"] / dense[0].dep["R_inf_m"] - 1)
+    rows.append(("loose vs dense run-out R_inf (%)", "6 vs 1", fmt(ours), "+10 (about)",
+                 diff(ours, PAPER_LOOSE_LONGER_PCT, points=True)))
+    return rows
+
+
+def inconsistencies():
+    """The paper's inconsistencies, with the numbers computed from its parameters."""
+    D, drho = cf.D_DEFAULT, cf.RHO_P - cf.RHO
+    v_grain = math.pi / 6                       # mean grain volume / D^3
+    H_o = {1: 8, 2: 8, 3: 8, 4: 16, 5: 24, 6: 8}
+    phis = ", ".join("sim %d: %s" % (n, g3(PAPER_NG[n] * v_grain / (16 * H_o[n] * PAPER_W_D[n])))
+                     for n in PAPER_NG)
+    n_max = 0.60 * 16 * 8 * 2 / v_grain
+    t_unit = math.sqrt(D / cf.G)
+    T_v = 18 * cf.MU / (drho * cf.G * 8 * D)
+    run_s = 40 * t_unit
+    fig9 = ", ".join("%d T_v = %s s = %s sqrt(D/g)" % (k, g3(k * T_v), g3(k * T_v / t_unit))
+                     for k in (900, 2700, 3600, 18000))
+    nx_need = ", ".join("%d for L = %d D (N_x = %d)" % (PAPER_L_D[n] * 10, PAPER_L_D[n], PAPER_NX[n]) for n in (4, 5))
+    nz = ", ".join("sim %d: %d for %d" % (n, PAPER_NZ[n], PAPER_W_D[n] * PAPER_PER_D[n]) for n in PAPER_NZ)
+    st_printed = math.sqrt(cf.RHO * D * drho) * cf.G * D / (18 * math.sqrt(2) * cf.MU)
+    st_rho_p = math.sqrt(cf.RHO_P * drho * cf.G * D ** 3) / (18 * math.sqrt(2) * cf.MU)
+    st_rho = math.sqrt(cf.RHO * drho * cf.G * D ** 3) / (18 * math.sqrt(2) * cf.MU)
+    return [
+        "**N_g vs phi_i.** The column R_o x H_o x W = 16 D x 8 D x 2 D holds 256 D^3; at phi = 0.60 that is "
+        "at most 0.6 x 256 / (pi/6) = %s grains of diameter D, not 327. The grain volume of Table 1's N_g "
+        "over R_o H_o W (W the domain width) gives phi = %s, all above random close packing (0.64), "
+        "against the stated 0.60 and 0.58 (0.585 by this measure in sect. 3.1.1)." % (g3(n_max), phis),
+        "**N_x of Table 1.** L = 66 D at dx = D/10 needs %d uniform cells; N_x = 512 is the 500 uniform "
+        "cells of 0 <= x <= 50 D plus %d stretched cells for the last 16 D (sect. 3.1.2). Likewise %s. "
+        "N_z against W/dx (z periodic, so not stretched): %s."
+        % (PAPER_L_D[1] * PAPER_PER_D[1], PAPER_NX[1] - 50 * PAPER_PER_D[1], nx_need, nz),
+        "**Times of Figs. 8-10 in T_v.** T_v = 18 mu / (Delta rho g H_o) = %s s for a = 0.5 "
+        "(H_o = 8 D), and sqrt(D/g) = %s s. Fig. 9's times are %s, while the collapse of Figs. 3-4 "
+        "lasts about 40 sqrt(D/g) = %s s = %s T_v. The delay of about 1000 T_v of Fig. 8 is %s "
+        "sqrt(D/g), and the return of P_b to zero at 15000 T_v (Fig. 10) is %s sqrt(D/g)."
+        % (g3(T_v), g3(t_unit), fig9, g3(run_s), g3(run_s / T_v), g3(1000 * T_v / t_unit), g3(15000 * T_v / t_unit)),
+        "**Stokes number.** As printed, St = sqrt(rho_f D Delta rho) g D / (18 sqrt2 mu) is not "
+        "dimensionless (it has units m^(1/2)/s; %s in SI units). The dimensionless "
+        "sqrt(rho_p Delta rho g D^3) / (18 sqrt2 mu) = %s matches the stated 1.7, and with rho_f in "
+        "place of rho_p it gives %s, the stated Re = St/r = 0.6." % (g3(st_printed), g3(st_rho_p), g3(st_rho)),
+    ]
+
+
+def table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    return out + ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+
+
+def write_report(runs, outdir, written, title, notes):
+    sums = [summary(r) for r in runs]
+    machines = sorted(set(s["machine"] for s in sums if s["machine"]))
+    lines = ["# " + title, "",
+             "Machine: %s; %s cores on the machine that wrote this report." %
+             ("; ".join(machines) if machines else os.uname().machine, os.cpu_count() or "n/a"), "",
+             "## Runs", ""]
+    rows = []
+    for s in sums:
+        rest = fmt(s["t_rest_star"]) if s["at_rest"] else "not at rest (series to %s)" % fmt(s["t_end_star"])
+        rows.append((s["label"], fmt(s["a"]), fmt(s["W_D"]), fmt(s["per_D"]), fmt(s["cells"]), fmt(s["N_g"]),
+                     fmt(s["N_g_paper"]), fmt(s["phi_control_volume"]), fmt(s["phi_grain_volume"]),
+                     fmt(s["ranks"]), fmt(s["wall_min"]), rest))
+    lines += table(("run", "a", "W/D", "D/dx", "cells", "N_g ours", "N_g paper", "phi_i control volume",
+                    "phi_i grain volume / R_o H_o W", "ranks", "wall (min)", "at rest at t sqrt(g/D)"), rows)
+    lines += ["", "## Ours beside the paper", ""]
+    lines += table(("quantity", "sim", "ours", "paper", "difference"), comparison_rows(runs, sums))
+    lines += ["", "E_kx^max: mean over grains of m u_x^2/2, over m g D. Front speed: slope of x_front(t) "
+              "while the run-out is 0.2-0.8 of the final one. P_b^max: signed largest |P_b| at x = 0.8 R_o.",
+              "", "## Figures", ""]
+    for path in written:
+        name = os.path.basename(path)
+        cap = CAPTIONS.get(name) or "Run %s: front, E_kx/(m g D) and P_b/((rho_p - rho) g H_o) vs t sqrt(g/D)." \
+            % name[len("fig_run_"):-4]
+        lines += ["![](%s)" % name, "", cap, ""]
+    if notes:
+        lines += ["## Reading", ""]
+        if os.path.isfile(notes):
+            lines += [open(notes).read().rstrip("\n"), ""]
+        else:
+            print("collapse_report.py: notes file %s not found" % notes, file=sys.stderr)
+            lines += ["n/a (notes file not found)", ""]
+    lines += ["## The paper's inconsistencies", ""]
+    lines += ["%d. %s" % (k + 1, text) for k, text in enumerate(inconsistencies())] + [""]
+    with open(os.path.join(outdir, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+    with open(os.path.join(outdir, "summary.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(sums[0].keys()))
+        w.writeheader()
+        for s in sums:
+            w.writerow({k: ("" if v is None else v) for k, v in s.items()})
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--run", action="append", required=True, metavar="LABEL=DIR")
+    ap.add_argument("-o", "--outdir", required=True)
+    ap.add_argument("--title", default="Granular collapse in a viscous fluid: our runs beside the paper")
+    ap.add_argument("--notes", help="Markdown appended under 'Reading'")
+    args = ap.parse_args()
+    runs = cf.parse_runs(args.run)
+    written = cf.make_figures(runs, args.outdir)
+    write_report(runs, args.outdir, written, args.title, args.notes)
+    for path in written + [os.path.join(args.outdir, n) for n in ("report.md", "summary.csv")]:
+        print(path)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,16 @@
+# The collapse study's tools end to end: the post-processing scripts on
+# synthetic runs, and the README's main command (the reduced wet collapse,
+# from the pour to the deposit and its report) with the physics it must show.
+if(NOT TARGET gibm_liggghts)
+  return()
+endif()
+set(GIBM_PYTHON /usr/bin/python3)
+
+add_test(NAME collapse_post_processing
+         COMMAND ${GIBM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_collapse_post.py)
+set_tests_properties(collapse_post_processing PROPERTIES TIMEOUT 120 LABELS collapse)
+
+add_test(NAME collapse_reduced_to_rest_np2
+         COMMAND ${GIBM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_reduced_collapse.py
+                 --repo ${PROJECT_SOURCE_DIR} --np 2)
+set_tests_properties(collapse_reduced_to_rest_np2 PROPERTIES TIMEOUT 1500 PROCESSORS 2 LABELS collapse)

@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""The README's main command (cases/reduced_collapse/run.sh) from the pour to
+the deposit, in a temporary folder, and what a collapse must show:
+  - it ends by itself at rest (fix collapse/diagnostics' rest test);
+  - no grain lost or created (the series' grain count never changes);
+  - the front advances (by more than 5 % of R_o) and stops (it moves less than
+    0.5 % of R_o over the last 2 sqrt(D/g));
+  - the deposit is longer than the column (R_inf > R_o) and lower (H_inf below
+    the column's initial highest envelope bin);
+  - the basal pressure starts at hydrostatic (|P_b| < 1e-3 (rho_p - rho) g H_o
+    in the first sample) and departs from it (its 1 sqrt(D/g) running mean
+    reaches more than 5 times that);
+  - E_kx^max/(m g D) is positive and finite;
+  - the CSVs parse and the report page is built with its figures.
+
+Usage: check_reduced_collapse.py --repo REPO [--np 2] [--keep DIR]
+"""
+import argparse
+import csv
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--repo", required=True)
+    p.add_argument("--np", type=int, default=2)
+    p.add_argument("--keep", help="copy the run folder here")
+    a = p.parse_args()
+    failures = []
+
+    def check(ok, what):
+        print(("ok  : " if ok else "FAIL: ") + what)
+        if not ok:
+            failures.append(what)
+
+    with tempfile.TemporaryDirectory() as runs:
+        env = dict(os.environ, RUNS=runs, NP=str(a.np))
+        res = subprocess.run([os.path.join(a.repo, "cases", "reduced_collapse", "run.sh")], env=env,
+                             capture_output=True, text=True, errors="replace", timeout=1500)
+        print(res.stdout[-3000:], res.stderr[-2000:])
+        out = os.path.join(runs, "reduced_collapse")
+        if a.keep and os.path.isdir(out):
+            shutil.copytree(out, a.keep, dirs_exist_ok=True)
+        check(res.returncode == 0, "run.sh exit code 0 (got %d)" % res.returncode)
+        if res.returncode != 0:
+            return 1
+        check("at rest" in res.stdout, "the run ended at rest ('at rest' line)")
+        s = read_csv(os.path.join(out, "collapse_series.csv"))
+        env_rows = read_csv(os.path.join(out, "collapse_envelope.csv"))
+        dep = {l.split()[0]: float(l.split()[1]) for l in open(os.path.join(out, "collapse_deposit.txt"))
+               if l.strip() and not l.startswith("#")}
+        check(len(set(s["grains"])) == 1 and s["grains"][0] > 20,
+              "grain count constant (%s)" % sorted(set(s["grains"])))
+        front, t = s["front_star"], s["t_star"]
+        check(max(front) > 0.05, "the front advances: max (x_front - R_o)/R_o = %.3f > 0.05" % max(front))
+        late = [f for f, tt in zip(front, t) if tt >= t[-1] - 2.0]
+        check(max(late) - min(late) < 0.005, "the front stops: moved %.2e R_o over the last 2 sqrt(D/g)"
+              % (max(late) - min(late)))
+        h0 = max(values[0] for k, values in env_rows.items() if k.startswith("h_"))
+        check(dep["R_inf_over_R_o"] > 1.0, "deposit longer than the column: R_inf/R_o = %.3f" % dep["R_inf_over_R_o"])
+        check(dep["H_inf_m"] < h0, "deposit lower than the column: H_inf = %.4f m < %.4f m" % (dep["H_inf_m"], h0))
+        pb = s["P_b_star"]
+        n = max(1, int(round(1.0 / (t[1] - t[0]))))
+        mean = [sum(pb[k:k + n]) / n for k in range(len(pb) - n)]
+        check(abs(pb[0]) < 1e-3, "P_b starts at hydrostatic: %.2e" % pb[0])
+        check(max(abs(m) for m in mean) > 5e-3, "P_b departs from it: max |running mean| = %.3e"
+              % max(abs(m) for m in mean))
+        e = dep["E_kx_max_star"]
+        check(math.isfinite(e) and e > 0, "E_kx^max/(m g D) = %.4g positive and finite" % e)
+        report = os.path.join(out, "report", "report.md")
+        check(os.path.exists(report) and "E_kx^max" in open(report).read(), "report.md built")
+        check(os.path.exists(os.path.join(out, "report", "fig_run_reduced.png")), "its run figure exists")
+    print("%d failure(s)" % len(failures))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
