@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
@@ -159,9 +160,12 @@ class Parser {
     return x;
   }
 
-  long count(const std::string& kw, std::size_t m, long min) const {
+  // A whole number in [min, max]; checked as a long before any narrowing, so a
+  // value past the int range is refused rather than wrapped.
+  long count(const std::string& kw, std::size_t m, long min, long max = std::numeric_limits<int>::max()) const {
     const long x = integer(kw, m);
     if (x < min) fail(kw, values_[m], "must be at least " + std::to_string(min));
+    if (x > max) fail(kw, values_[m], "must be at most " + std::to_string(max));
     return x;
   }
 

@@ -19,7 +19,9 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -81,11 +83,12 @@ void FixIbmFluid::parse_keywords(int narg, char** arg) {
     iarg += 2;
     auto whole = [&](int min) {
       char* end = nullptr;
-      const long v = std::strtol(value.c_str(), &end, 10);
-      if (end == value.c_str() || *end != '\0' || v < min)
+      errno = 0;
+      const long v = std::strtol(value.c_str(), &end, 10);  // range-checked before the narrowing to int
+      if (end == value.c_str() || *end != '\0' || errno == ERANGE || v < min || v > std::numeric_limits<int>::max())
         error->fix_error(FLERR, this,
-                         format("keyword '%s' value '%s' must be a whole number >= %d", key.c_str(), value.c_str(), min)
-                             .c_str());
+                         format("keyword '%s' value '%s' must be a whole number in [%d, %d]", key.c_str(), value.c_str(),
+                                min, std::numeric_limits<int>::max()).c_str());
       return int(v);
     };
     if (key == "every") {
@@ -171,6 +174,10 @@ void FixIbmFluid::derive_every() {
     return;
   }
   const double ratio = config_.dt / dt_c;
+  if (!(ratio <= std::numeric_limits<int>::max()))
+    error->fix_error(FLERR, this,
+                     format("keyword 'dt' value %g is %.3g DEM steps of %g s: more than %d, the most a fluid step may "
+                            "span", config_.dt, ratio, dt_c, std::numeric_limits<int>::max()).c_str());
   const long n = std::lround(ratio);
   if (n < 1 || std::fabs(ratio - n) > 1e-9 * ratio)
     error->fix_error(FLERR, this,

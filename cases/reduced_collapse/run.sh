@@ -34,7 +34,7 @@ run_liggghts -in "$repo/cases/wet_collapse/wet_collapse.in" -var cases "$repo/ca
   -var t_end_star 60 -var progress_every 40 -var field_every_star 5 \
   -log log.liggghts -echo none "$@" | grep -a -E "^(column|wet collapse|collapse/diag)|^fluid step|ERROR|WARNING"
 wall=$(( $(date +%s) - start ))
-echo "a=$a W_D=$W R_o_D=$R_o L_D=24 H_D=12 per_D=10 ny=96 band_D=8 ranks=$NP wall_s=$wall column=$column" > run_info.txt
+echo "a=$a W_D=$W R_o_D=$R_o L_D=24 H_D=12 per_D=10 ny=96 band_D=8 ranks=$NP wall_s=$wall column=$column machine=$(nproc)-core_$(sed -n "s/^model name[^:]*: *//p" /proc/cpuinfo | head -1 | tr -s " " "_") load_at_end=$(cut -d" " -f1 /proc/loadavg)" > run_info.txt
 /usr/bin/python3 "$repo/scripts/collapse_report.py" --run "reduced=$out" -o "$out/report" \
   --title "Reduced wet collapse (a = 0.5, R_o = 8 D, W = 2.1 D, D/dx = 10)"
 echo "reduced collapse: done in $wall s; report: $out/report/report.md"

@@ -137,6 +137,17 @@ TEST(FluidInput, OutOfRange) {
   expect_error("field_every -2", "field_every", {"'-2'", "at least 0"});
 }
 
+// Whole numbers are range-checked as 64-bit values before they are narrowed:
+// a value past the int range is refused, never wrapped (2^31 would become
+// -2^31, 2^32 + 24 would become 24).
+TEST(FluidInput, IntegersPastTheIntRangeAreRefused) {
+  expect_error("cells 2147483648 8 8", "cells", {"'2147483648'", "at most 2147483647"});
+  expect_error("cells 4294967320 24 24", "cells", {"'4294967320'", "at most 2147483647"});
+  expect_error("forcing_passes 2147483648", "forcing_passes", {"'2147483648'", "at most 2147483647"});
+  expect_error("stretch_y 0.5 4294967297", "stretch_y", {"'4294967297'", "at most 2147483647"});
+  expect_error("steps 99999999999999999999", "steps", {"'99999999999999999999'", "not an integer"});
+}
+
 TEST(FluidInput, StretchBandOutsideTheBox) {
   const std::string walls = "boundary_y noslip cells 8 32 8 length 1 2 1 ";
   expect_error(walls + "stretch_y 2.5 16", "stretch_y", {"2.5 16", "inside the box", "H = 2"});
