@@ -18,7 +18,18 @@ CoupledFluid::CoupledFluid(const SolverConfig& config, const CouplingOptions& op
 
 void CoupledFluid::check_inside_box(const Spheres& owned) const {
   const auto& L = solver_.grid().length;
-  for (const Sphere& p : owned)
+  for (const Sphere& p : owned) {
+    // A non-finite state is a blow-up (of the DEM or of the last fluid step), not a position error.
+    const Eigen::Vector3d* state[3] = {&p.centre, &p.velocity, &p.omega};
+    const char* names[3] = {"centre", "velocity", "angular velocity"};
+    for (int q = 0; q < 3; ++q)
+      if (!state[q]->allFinite()) {
+        char msg[320];
+        std::snprintf(msg, sizeof msg, "grain %ld: %s (%g, %g, %g) is not finite: the run blew up before fluid step "
+                      "%ld (a DEM or fluid time step too large for the contacts, the lubrication or the flow)",
+                      p.tag, names[q], (*state[q])[0], (*state[q])[1], (*state[q])[2], solver_.step_count() + 1);
+        throw RunError(msg);
+      }
     for (int d = 0; d < 3; ++d)
       if (!solver_.boundaries().periodic(d) && !(p.centre[d] >= 0.0 && p.centre[d] <= L[d])) {
         char msg[256];
@@ -26,6 +37,7 @@ void CoupledFluid::check_inside_box(const Spheres& owned) const {
                       p.tag, p.centre[0], p.centre[1], p.centre[2], L[0], L[1], L[2]);
         throw RunError(msg);
       }
+  }
 }
 
 // Paper sect. 2.3: state to the fluid, fluid step, forces back.

@@ -164,7 +164,7 @@ void FixCollapseDiagnostics::init() {
 
   envelope_.assign(std::size_t(std::ceil((domain->boxhi[0] - 0.0) / (bin_D_ * D_))), 0.0);
   counts_.resize(comm->nprocs), offsets_.resize(comm->nprocs);
-  if (!series_) {
+  if (!series_) try {
     const long resume = restored_ ? long(update->ntimestep) : -1;
     series_ = std::make_unique<TimeSeries>(world, prefix_ + "series.csv",
         std::vector<std::string>{"t_star", "front_m", "front_star", "E_kx_J", "E_kx_star", "P_b_Pa", "P_b_star",
@@ -172,6 +172,8 @@ void FixCollapseDiagnostics::init() {
     std::vector<std::string> columns{"t_star"};
     for (std::size_t k = 0; k < envelope_.size(); ++k) columns.push_back(format("h_%.4gD", (k + 0.5) * bin_D_));
     if (envelope_every_ > 0) envelope_file_ = std::make_unique<TimeSeries>(world, prefix_ + "envelope.csv", columns, resume);
+  } catch (const std::exception& e) {
+    error->fix_error(FLERR, this, (std::string("keyword 'file' value '") + prefix_ + "': " + e.what()).c_str());
   }
 }
 

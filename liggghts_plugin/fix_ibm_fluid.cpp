@@ -263,7 +263,11 @@ void FixIbmFluid::setup(int vflag) {
   const bigint last = std::max(update->laststep, update->endstep);
   const long fluid_left = long(last - last_fluid_dem_step_) / every_ -
                           long(update->ntimestep - last_fluid_dem_step_) / every_;
-  fluid_->start_run(fluid_->step_count() + fluid_left, log_streams());
+  try {
+    fluid_->start_run(fluid_->step_count() + fluid_left, log_streams());
+  } catch (const std::exception& e) {  // e.g. an output folder that cannot be made (every rank throws)
+    error->all(FLERR, format("Fix ibm/fluid (id %s): starting the run: %s", id, e.what()).c_str());
+  }
   post_force(vflag);
 }
 
@@ -282,9 +286,58 @@ std::vector<std::FILE*> FixIbmFluid::log_streams() const {
   return to;
 }
 
+// A run error ends the run through LIGGGHTS's error path, never through
+// std::terminate. error->one writes to the screen only, and aborts: the log
+// gets the reason first, and stderr when there is no screen (-screen none).
+void FixIbmFluid::stop(const std::string& what) {
+  const std::string msg = format("Fix ibm/fluid (id %s): %s", id, what.c_str());
+  if (!screen) std::fprintf(stderr, "ERROR on proc %d: %s\n", comm->me, msg.c_str()), std::fflush(stderr);
+  if (logfile) std::fprintf(logfile, "ERROR on proc %d: %s\n", comm->me, msg.c_str()), std::fflush(logfile);
+  error->one(FLERR, msg.c_str());
+}
+
+// LIGGGHTS deletes a grain that leaves a non-periodic box without a word; a
+// coupled run stops instead, naming the grains of the last fluid step that
+// are gone and where they were (owned_ still holds that step's grains).
+void FixIbmFluid::check_grain_count() {
+  double mine = 0, count = 0;
+  for (int i = 0; i < atom->nlocal; ++i) mine += (atom->mask[i] & groupbit) != 0;
+  MPI_Allreduce(&mine, &count, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (grain_count_ < 0 || count == grain_count_) {
+    grain_count_ = count;
+    return;
+  }
+  // Gone: a tag of the last step that no rank holds now (collective, error path only).
+  std::vector<double> last;  // tag, x, y, z of this rank's grains at the last fluid step
+  for (const Sphere& p : owned_) last.insert(last.end(), {double(p.tag), p.centre[0], p.centre[1], p.centre[2]});
+  std::vector<double> here_tags;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) here_tags.push_back(double(atom->tag[i]));
+  auto gather = [&](const std::vector<double>& v) {
+    int n = int(v.size());
+    std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+    for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    std::vector<double> all(offsets.back() + counts.back());
+    MPI_Allgatherv(v.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+    return all;
+  };
+  const std::vector<double> before = gather(last), now = gather(here_tags);
+  std::string names;
+  int listed = 0;
+  for (std::size_t k = 0; k < before.size(); k += 4)
+    if (std::find(now.begin(), now.end(), before[k]) == now.end() && listed++ < 5)
+      names += format(" %.0f (last at %.4g %.4g %.4g m)", before[k], before[k + 1], before[k + 2], before[k + 3]);
+  error->all(FLERR, format("Fix ibm/fluid (id %s): %.0f grains at the last fluid step, %.0f now at DEM step "
+                           BIGINT_FORMAT ": grain(s)%s left the box (LIGGGHTS deletes them); the run stops rather "
+                           "than go on without them", id, grain_count_, count, update->ntimestep,
+                           count > grain_count_ ? " were created or" : names.c_str()).c_str());
+}
+
 // Steps 3 and 1 of the paper's order: the DEM state to the fluid, one fluid
 // step, the hydrodynamic force and torque back, frozen for N DEM steps.
 void FixIbmFluid::fluid_step() {
+  check_grain_count();  // before owned_ is refilled: it names the grains of the last step
   const int nlocal = atom->nlocal;
   const int* mask = atom->mask;
   int n = 0;
@@ -308,12 +361,7 @@ void FixIbmFluid::fluid_step() {
   try {
     fluid_->step(owned_);
   } catch (const std::exception& e) {
-    // error->one writes to the screen only, and aborts: the log gets the
-    // reason first, and stderr when there is no screen (-screen none).
-    const std::string msg = format("Fix ibm/fluid (id %s): fluid step %ld: %s", id, fluid_->step_count() + 1, e.what());
-    if (!screen) std::fprintf(stderr, "ERROR on proc %d: %s\n", comm->me, msg.c_str()), std::fflush(stderr);
-    if (logfile) std::fprintf(logfile, "ERROR on proc %d: %s\n", comm->me, msg.c_str()), std::fflush(logfile);
-    error->one(FLERR, msg.c_str());
+    stop(format("fluid step %ld: %s", fluid_->step_count() + 1, e.what()));
   }
   n = 0;
   for (int i = 0; i < nlocal; ++i) {

@@ -61,6 +61,8 @@ class FixIbmFluid : public LAMMPS_NS::Fix {
   void check_box();
   void check_grains();
   void fluid_step();
+  void check_grain_count();
+  void stop(const std::string& what);  // aborts through LIGGGHTS's error path
   void add_virtual_mass(int i, const Sphere& p);
   void open_fluid();
   void restore_fluid(const std::string& path);
@@ -75,6 +77,7 @@ class FixIbmFluid : public LAMMPS_NS::Fix {
   bool dt_given_ = false;
   int frozen_groupbit_ = 0;
   bool have_forces_ = false;          // a fluid step has set hydro_
+  double grain_count_ = -1;           // grains in the group at the last fluid step (-1: none yet)
   LAMMPS_NS::bigint last_fluid_dem_step_ = 0;  // DEM step at which the last fluid step ran
   Spheres owned_;                     // this rank's grains, in atom order
   // Per atom (sized atom->nmax), kPerAtom values: the frozen hydrodynamic

@@ -90,6 +90,12 @@ CASES = [
      "set             group all diameter 0.0099 density 2500",
      "the smallest grain diameter 0.0099 m is 3.96 fluid cells of 0.0025 m: the IBM needs D/dx >= 5 "
      "(keyword 'cells')"),
+    ("a grain thrown out of the box", FIX + "\nrun             0",
+     FIX + " viscosity 1e300\nset             atom 1 vy 0.1\nrun             30",
+     "1 grains at the last fluid step, 0 now at DEM step 10: grain(s) 1 (last at 0.03 0.03 0.03 m) left the box "
+     "(LIGGGHTS deletes them); the run stops rather than go on without them"),
+    ("output folder that cannot be made", FIX, FIX + " field_every 1 output_dir /proc/no_such_folder",
+     "starting the run: cannot create output directory /proc/no_such_folder"),
     ("second instance", "run             0", FIX.replace("fix fluid", "fix fluid2") + "\nrun             0",
      "a second fix ibm/fluid (id fluid2) is defined: only one fluid may be coupled"),
 ]
