@@ -143,6 +143,7 @@ void FixIbmFluid::init() {
                        format("a second fix ibm/fluid (id %s) is defined: only one fluid may be coupled",
                               modify->fix[ifix]->id).c_str());
   warn_missing_buoyancy();
+  grain_count_ = -1;  // a script may delete grains between runs
   derive_every();
   check_box();
   if (!fluid_) open_fluid();
@@ -299,11 +300,13 @@ void FixIbmFluid::stop(const std::string& what) {
 // LIGGGHTS deletes a grain that leaves a non-periodic box without a word; a
 // coupled run stops instead, naming the grains of the last fluid step that
 // are gone and where they were (owned_ still holds that step's grains).
+// Grains inserted during a run, or deleted by the script between runs
+// (init() forgets the count), are not losses.
 void FixIbmFluid::check_grain_count() {
   double mine = 0, count = 0;
   for (int i = 0; i < atom->nlocal; ++i) mine += (atom->mask[i] & groupbit) != 0;
   MPI_Allreduce(&mine, &count, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (grain_count_ < 0 || count == grain_count_) {
+  if (grain_count_ < 0 || count >= grain_count_) {  // grains inserted during a run are welcome
     grain_count_ = count;
     return;
   }
@@ -331,7 +334,7 @@ void FixIbmFluid::check_grain_count() {
   error->all(FLERR, format("Fix ibm/fluid (id %s): %.0f grains at the last fluid step, %.0f now at DEM step "
                            BIGINT_FORMAT ": grain(s)%s left the box (LIGGGHTS deletes them); the run stops rather "
                            "than go on without them", id, grain_count_, count, update->ntimestep,
-                           count > grain_count_ ? " were created or" : names.c_str()).c_str());
+                           names.c_str()).c_str());
 }
 
 // Steps 3 and 1 of the paper's order: the DEM state to the fluid, one fluid
