@@ -7,10 +7,12 @@
 //      one row of <prefix>series.csv;
 //   3. every envelope_every / maps_every steps the outer envelope
 //      (<prefix>envelope.csv) and the spanwise pressure map (<prefix>pressure_<step>.h5);
-//   4. the rest test: once every grain has stayed slower than rest_speed for
-//      rest_time, the deposit and the front speed are measured, written to
-//      <prefix>deposit.txt and printed, and f_ID[8] becomes 1 so that the
-//      input script can end the run (doc: "Ending the run at rest").
+//   4. the rest tests: once every grain has stayed slower than rest_speed for
+//      rest_time (f_ID[8] = 1), or the front has moved less than
+//      front_static D over its time (f_ID[11] = 1), the deposit and the front
+//      speed are measured, written to <prefix>deposit.txt and printed, so
+//      that the input script can end the run (doc: "Ending the run"); a run
+//      that ends otherwise measures them at its end (post_run).
 // Definitions: collapse_measures.h; units and columns: the doc page.
 #include "fix_collapse_diagnostics.h"
 
@@ -42,9 +44,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kKeywords =
-    "R_o, H_o, every, fluid, envelope_every, maps_every, probe, bin, front_gap, rest, D, gravity or file";
-constexpr int kVectorSize = 10;
-constexpr double kStateVersion = 1;
+    "R_o, H_o, every, fluid, envelope_every, maps_every, probe, bin, front_gap, rest, front_static, D, gravity or file";
+constexpr int kVectorSize = 11;
+constexpr double kStateVersion = 2;
 
 }  // namespace
 
@@ -81,7 +83,7 @@ void FixCollapseDiagnostics::parse_keywords(int narg, char** arg) {
   };
   for (int iarg = 3; iarg < narg;) {
     const std::string key = arg[iarg];
-    const int values = key == "probe" || key == "rest" ? 2 : 1;
+    const int values = key == "probe" || key == "rest" || key == "front_static" ? 2 : 1;
     if (!seen.insert(key).second) error->fix_error(FLERR, this, ("keyword '" + key + "' is given twice").c_str());
     if (iarg + values >= narg)
       error->fix_error(FLERR, this, format("keyword '%s' needs %d value(s)", key.c_str(), values).c_str());
@@ -96,6 +98,7 @@ void FixCollapseDiagnostics::parse_keywords(int narg, char** arg) {
     else if (key == "bin") bin_D_ = number(key, v, 0, true);
     else if (key == "front_gap") gap_D_ = number(key, v, 0, false);
     else if (key == "rest") rest_speed_ = number(key, v, 0, true), rest_time_ = number(key, arg[iarg + 2], 0, false);
+    else if (key == "front_static") static_D_ = number(key, v, 0, false), static_time_ = number(key, arg[iarg + 2], 0, false);
     else if (key == "D") D_ = number(key, v, 0, true);
     else if (key == "gravity") g_ = number(key, v, 0, true);
     else if (key == "file") prefix_ = v;
@@ -107,7 +110,7 @@ void FixCollapseDiagnostics::parse_keywords(int narg, char** arg) {
   nevery = 1;  // LIGGGHTS reads nevery before init(); end_of_step() keeps the cadence every_
 }
 
-int FixCollapseDiagnostics::setmask() { return END_OF_STEP; }
+int FixCollapseDiagnostics::setmask() { return END_OF_STEP | POST_RUN; }
 
 void FixCollapseDiagnostics::init() {
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -248,18 +251,27 @@ void FixCollapseDiagnostics::sample() {
   }
   if (maps_every_ > 0 && step % maps_every_ == 0) write_pressure_map();
 
-  // Step 4: the rest test.
+  // Step 4: the rest test (every grain slow) and the static front.
   if (v_max_ < rest_speed_ * std::sqrt(g_ * D_)) {
     if (rest_since_ < 0) rest_since_ = ts;
-    if (!resting_ && ts - rest_since_ >= rest_time_) at_rest();
+    if (!resting_ && ts - rest_since_ >= rest_time_) resting_ = true, measure_deposit("at rest");
   } else {
     rest_since_ = -1, resting_ = false;
   }
+  if (static_since_ < 0 || std::fabs(front_ - static_front_) > static_D_ * D_) static_front_ = front_, static_since_ = ts;
+  if (static_D_ > 0 && !front_static_ && ts - static_since_ >= static_time_)
+    front_static_ = true, measure_deposit("front static");
 }
 
-// The deposit and the front speed, once every grain has rested rest_time.
-void FixCollapseDiagnostics::at_rest() {
-  resting_ = true;
+// The deposit as the run leaves it, when no test has ended it (a run cut at t_end).
+void FixCollapseDiagnostics::post_run() {
+  if (!resting_ && !front_static_) measure_deposit("moving");
+}
+
+// The deposit and the front speed, once every grain has rested rest_time or
+// the front has stood still for front_static's time (state says which), and
+// at the end of a run that neither test ended.
+void FixCollapseDiagnostics::measure_deposit(const char* state) {
   outer_envelope(grains_, bin_D_ * D_, envelope_);
   deposit_ = deposit_of(envelope_, bin_D_ * D_, D_, R_o_);
   front_speed_ = front_speed(t_series_, front_series_, R_o_, front_);
@@ -267,7 +279,12 @@ void FixCollapseDiagnostics::at_rest() {
   const double t_unit = std::sqrt(D_ / g_);
   std::string text;
   auto add = [&](const char* key, double value, const char* what) { text += format("%-18s %.6g   # %s\n", key, value, what); };
-  add("t_rest_star", rest_since_, "t sqrt(g/D) since which every grain is slower than rest_speed");
+  add("at_rest", resting_ ? 1 : 0, "1: every grain slower than rest_speed for rest_time");
+  add("front_static", front_static_ ? 1 : 0, "1: the front moved less than front_static D in its time");
+  add("t_measured_star", t_star(), "t sqrt(g/D) of this measurement");
+  add("t_rest_star", rest_since_, "t sqrt(g/D) since which every grain is slower than rest_speed (-1: moving)");
+  add("t_static_star", front_static_ ? static_since_ : -1.0, "t sqrt(g/D) since which the front stands still (-1: moving)");
+  add("v_max_star", v_max_ / std::sqrt(g_ * D_), "largest grain speed / sqrt(g D) at the measurement");
   add("R_inf_m", front_, "deposit length: front of the connected mass, from the wall x = 0 (m)");
   add("R_inf_over_R_o", front_ / R_o_, "R_inf / R_o");
   add("runout_star", (front_ - R_o_) / R_o_, "(R_inf - R_o) / R_o");
@@ -292,13 +309,14 @@ void FixCollapseDiagnostics::at_rest() {
   add("D_m", D_, "mean grain diameter (m)");
   add("t_unit_s", t_unit, "sqrt(D/g) (s)");
   if (comm->me == 0) {
-    std::ofstream out(prefix_ + "deposit.txt");
-    out << "# fix collapse/diagnostics: the deposit at rest (doc/fix_collapse_diagnostics.md)\n" << text;
+    std::ofstream out(prefix_ + "deposit.txt");  // overwritten by each later measurement
+    out << "# fix collapse/diagnostics: the deposit, " << state << " (doc/fix_collapse_diagnostics.md)\n" << text;
     if (!out) error->one(FLERR, ("Fix collapse/diagnostics: cannot write " + prefix_ + "deposit.txt").c_str());
   }
-  say(format("collapse/diagnostics: every grain slower than %g sqrt(gD) since t sqrt(g/D) = %.4g: at rest. R_inf/R_o = "
+  if (!resting_ && !front_static_) return;  // the end of a run: the file only
+  say(format("collapse/diagnostics: t sqrt(g/D) = %.4g, %s (largest speed %.3g sqrt(gD)). R_inf/R_o = "
              "%.4g, H_inf/R_o = %.4g, %s, angle %.3g deg, E_kx^max/(m g D) = %.4g, front speed %.3g R_o/T_v",
-             rest_speed_, rest_since_, front_ / R_o_, deposit_.height / R_o_,
+             t_star(), state, v_max_ / std::sqrt(g_ * D_), front_ / R_o_, deposit_.height / R_o_,
              deposit_.trapezoid ? "trapezoid" : "triangle", deposit_.angle_deg, ekx_max_ / (m_mean_ * g_ * D_),
              front_speed_ * T.viscous / R_o_));
 }
@@ -326,7 +344,8 @@ void FixCollapseDiagnostics::say(const std::string& line) const {
 
 // 1 t sqrt(g/D), 2 (x_front - R_o)/R_o, 3 E_kx/(m g D), 4 its maximum,
 // 5 P_b/(Delta rho g H_o), 6 its signed maximum, 7 largest speed/sqrt(g D),
-// 8 at rest (1/0), 9 R_inf/R_o and 10 H_inf/R_o at rest (0 before).
+// 8 at rest (1/0), 9 R_inf/R_o and 10 H_inf/R_o at rest or with the front
+// static (0 before), 11 front static (1/0).
 double FixCollapseDiagnostics::compute_vector(int index) {
   const double mgD = m_mean_ * g_ * D_, p = (rho_p_ - rho_) * g_ * H_o_;
   switch (index) {
@@ -338,15 +357,17 @@ double FixCollapseDiagnostics::compute_vector(int index) {
     case 5: return pb_max_ / p;
     case 6: return v_max_ / std::sqrt(g_ * D_);
     case 7: return resting_ ? 1.0 : 0.0;
-    case 8: return resting_ ? front_ / R_o_ : 0.0;
-    default: return resting_ ? deposit_.height / R_o_ : 0.0;
+    case 8: return resting_ || front_static_ ? front_ / R_o_ : 0.0;
+    case 9: return resting_ || front_static_ ? deposit_.height / R_o_ : 0.0;
+    default: return front_static_ ? 1.0 : 0.0;
   }
 }
 
 // Restart: the maxima, the rest clock and the front series (for the front speed).
 void FixCollapseDiagnostics::write_restart(FILE* fp) {
   if (comm->me != 0) return;
-  std::vector<double> list{kStateVersion, ekx_max_, pb_max_, rest_since_, double(n_grains_), double(t_series_.size())};
+  std::vector<double> list{kStateVersion, ekx_max_, pb_max_, rest_since_, double(n_grains_), static_since_, static_front_,
+                           double(t_series_.size())};
   list.insert(list.end(), t_series_.begin(), t_series_.end());
   list.insert(list.end(), front_series_.begin(), front_series_.end());
   const int size = int(list.size() * sizeof(double));
@@ -360,9 +381,10 @@ void FixCollapseDiagnostics::restart(char* buf) {
     error->fix_error(FLERR, this, format("restart file holds state version %g, this build reads %g", list[0],
                                          kStateVersion).c_str());
   ekx_max_ = list[1], pb_max_ = list[2], rest_since_ = list[3], n_grains_ = list[4];
-  const std::size_t n = std::size_t(list[5]);
-  t_series_.assign(list + 6, list + 6 + n);
-  front_series_.assign(list + 6 + n, list + 6 + 2 * n);
+  static_since_ = list[5], static_front_ = list[6];
+  const std::size_t n = std::size_t(list[7]);
+  t_series_.assign(list + 8, list + 8 + n);
+  front_series_.assign(list + 8 + n, list + 8 + 2 * n);
   restored_ = true;
 }
 

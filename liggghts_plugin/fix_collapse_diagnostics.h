@@ -26,6 +26,7 @@ class FixCollapseDiagnostics : public LAMMPS_NS::Fix {
   void init() override;
   void setup(int vflag) override;
   void end_of_step() override;
+  void post_run() override;
   double compute_vector(int index) override;
   void write_restart(FILE* fp) override;
   void restart(char* buf) override;
@@ -35,7 +36,7 @@ class FixCollapseDiagnostics : public LAMMPS_NS::Fix {
   void measure_grains();
   void sample();
   void check_grain_count(double count) const;
-  void at_rest();
+  void measure_deposit(const char* state);
   void write_pressure_map() const;
   void say(const std::string& line) const;
   double t_star() const;
@@ -47,6 +48,7 @@ class FixCollapseDiagnostics : public LAMMPS_NS::Fix {
   double probe_x_ = 0.8, probe_y_ = 0.0;  // in R_o, in D
   double bin_D_ = 1.0, gap_D_ = 1.0;
   double rest_speed_ = 0.01, rest_time_ = 2.0;  // in sqrt(g D), in sqrt(D/g)
+  double static_D_ = 0.02, static_time_ = 5.0;  // front_static: in D, in sqrt(D/g) (0: off)
   double D_ = 0, g_ = 0;           // m, m/s2 (0: from the grains, from the fluid / 9.81)
 
   // Set at init.
@@ -66,6 +68,8 @@ class FixCollapseDiagnostics : public LAMMPS_NS::Fix {
   double front_ = 0, ekx_ = 0, ekx_max_ = 0, pb_ = 0, pb_max_ = 0, v_max_ = 0;
   double rest_since_ = -1;  // t sqrt(g/D) since which every grain is slower than rest_speed (-1: moving)
   bool resting_ = false;
+  double static_since_ = -1, static_front_ = 0;  // the front's reference value and since when (t sqrt(g/D))
+  bool front_static_ = false;
   Deposit deposit_;
   double front_speed_ = 0;
   std::vector<double> t_series_, front_series_;  // for the front speed (m, s)

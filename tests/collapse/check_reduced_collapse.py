@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The README's main command (cases/reduced_collapse/run.sh) from the pour to
 the deposit, in a temporary folder, and what a collapse must show:
-  - it ends by itself at rest (fix collapse/diagnostics' rest test);
+  - it ends by itself (fix collapse/diagnostics: every grain at rest, or the
+    front static);
   - no grain lost or created (the series' grain count never changes);
   - the front advances (by more than 5 % of R_o) and stops (it moves less than
     0.5 % of R_o over the last 2 sqrt(D/g));
@@ -55,7 +56,8 @@ def main():
         check(res.returncode == 0, "run.sh exit code 0 (got %d)" % res.returncode)
         if res.returncode != 0:
             return 1
-        check("at rest" in res.stdout, "the run ended at rest ('at rest' line)")
+        check("at rest" in res.stdout or "front static" in res.stdout,
+              "the run ended by itself: every grain at rest or the front static")
         s = read_csv(os.path.join(out, "collapse_series.csv"))
         env_rows = read_csv(os.path.join(out, "collapse_envelope.csv"))
         dep = {l.split()[0]: float(l.split()[1]) for l in open(os.path.join(out, "collapse_deposit.txt"))

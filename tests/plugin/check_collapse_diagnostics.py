@@ -52,8 +52,12 @@ def check_values(workdir, failures):
         for key, value in want.items():
             if abs(float(r[key]) - value) > 1e-12:
                 failures.append("envelope step %s: %s = %s, expected %.15g" % (r["step"], key, r[key], value))
-    if os.path.exists(os.path.join(workdir, "collapse_deposit.txt")):
-        failures.append("collapse_deposit.txt written although the grains move")
+    deposit = os.path.join(workdir, "collapse_deposit.txt")
+    values = {l.split()[0]: float(l.split()[1]) for l in open(deposit) if not l.startswith("#")} \
+        if os.path.exists(deposit) else {}
+    if values.get("at_rest") != 0 or values.get("front_static") != 0 or abs(values.get("R_inf_m", 0) - (0.02 + 0.1 * 0.01)) > 1e-12:
+        failures.append("moving scene: the deposit at the run's end should say at_rest 0, front_static 0, R_inf 0.021 m; "
+                        "got %s" % values)
 
 
 def main():
@@ -80,11 +84,20 @@ def main():
             failures.append("still scene: exit %d, no deposit file" % res.returncode)
         else:
             values = {l.split()[0]: float(l.split()[1]) for l in open(deposit) if not l.startswith("#")}
-            for key, want in [("R_inf_m", 0.02), ("H_inf_m", 0.02), ("grains", 4), ("trapezoid", 0)]:
+            for key, want in [("R_inf_m", 0.02), ("H_inf_m", 0.02), ("grains", 4), ("trapezoid", 0), ("at_rest", 1)]:
                 if abs(values.get(key, float("nan")) - want) > 1e-12:
                     failures.append("deposit %s = %s, expected %g" % (key, values.get(key), want))
             if "at rest" not in res.stdout:
                 failures.append("still scene: no 'at rest' line on the screen")
+    # Grains at rest but a rest time longer than the run: the static front ends it.
+    with tempfile.TemporaryDirectory() as tmp:
+        res = run(args, tmp, ["-var", "still", "1", "-var", "rest_time", "100", "-var", "extra", "front_static 0.02 0.1"])
+        deposit = os.path.join(tmp, "collapse_deposit.txt")
+        values = {l.split()[0]: float(l.split()[1]) for l in open(deposit) if not l.startswith("#")} \
+            if os.path.exists(deposit) else {}
+        if res.returncode != 0 or values.get("front_static") != 1 or values.get("at_rest") != 0 \
+                or "front static" not in res.stdout:
+            failures.append("static-front scene: exit %d, deposit %s" % (res.returncode, values))
     # A lost grain and each bad keyword: a non-zero exit and a message that names the cause.
     bad = [
         (["-var", "lose", "1"], "grains were lost"),
