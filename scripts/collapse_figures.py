@@ -221,6 +221,22 @@ class Run:
         mean = np.convolve(p, np.ones(n) / n, mode="valid")
         return float(mean[np.nanargmax(np.abs(mean))])
 
+    def ended(self):
+        """How the run ended: 'at rest' (every grain slow), 'front static', or ''
+        (cut at t_end or still running). Deposit files without the flags were
+        written at rest."""
+        d = self.dep
+        if not d:
+            return ""
+        if "at_rest" not in d or d.get("at_rest") == 1:
+            return "at rest"
+        return "front static" if d.get("front_static") == 1 else ""
+
+    def end_time(self):
+        """t sqrt(g/D) at which the run ended by itself (nan if it did not)."""
+        d, how = self.dep, self.ended()
+        return d.get("t_rest_star") if how == "at rest" else d.get("t_static_star") if how else float("nan")
+
     def name(self):
         """'sim N (dense)' / 'sim 6 (loose)' for Table 1 runs, else the label."""
         if not self.sim:
@@ -435,7 +451,7 @@ def fig10_basal_pressure(runs, outdir, written):
     axes[0].legend(fontsize=8)
     for r in pts:
         axes[1].plot(r.pack["phi_cv"], r.pb_max(), "o", ms=8, mfc="none" if r.sim == 6 else None,
-                     label="ours, %s%s" % (r.name(), "" if r.dep else " (not at rest)"))
+                     label="ours, %s%s" % (r.name(), "" if r.ended() else " (not at rest)"))
     axes[1].axhline(0, color="k", lw=0.5)
     axes[1].set_xlabel("phi_i (control volume)")
     axes[1].set_ylabel("P_b^max / ((rho_p - rho) g H_o)")
@@ -455,10 +471,11 @@ def fig_run(r, outdir, written):
                              ("(x_front - R_o) / R_o", "E_kx / (m g D)", "P_b / ((rho_p - rho) g H_o)")):
         if key in r.s:
             ax.plot(r.s["t_star"], r.s[key], lw=1)
-        if finite(r.dep.get("t_rest_star")):
-            ax.axvline(r.dep["t_rest_star"], color="k", ls=":", lw=1)
+        if finite(r.end_time()):
+            ax.axvline(r.end_time(), color="k", ls=":", lw=1)
         ax.set_ylabel(name)
-    axes[0].set_title("%s, a = %.3g%s" % (r.name(), r.a, "" if r.dep else ", not at rest"), fontsize=10)
+    axes[0].set_title("%s, a = %.3g%s" % (r.name(), r.a, ", " + r.ended() if r.ended() else ", not at rest"),
+                      fontsize=10)
     axes[-1].set_xlabel("t sqrt(g/D)")
     save(fig, outdir, "fig_run_%s.png" % re.sub(r"[^A-Za-z0-9_.-]", "_", r.label), written)
 

@@ -90,7 +90,7 @@ def summary(r):
         "per_D": per_D, "cells": cells, "N_g": n_g, "N_g_paper": PAPER_NG.get(r.sim),
         "phi_control_volume": pack.get("phi_cv"), "phi_grain_volume": pack.get("phi_gv"),
         "ranks": num(i.get("ranks")), "wall_min": wall / 60 if wall is not None else None,
-        "at_rest": 1 if dep else 0, "t_rest_star": dep.get("t_rest_star"),
+        "at_rest": 1 if r.ended() else 0, "ended": r.ended() or "no", "t_rest_star": r.end_time(),
         "t_end_star": float(cf.np.nanmax(r.s["t_star"])), "E_kx_max_star": ekx,
         "R_inf_over_R_o": dep.get("R_inf_over_R_o"), "H_inf_over_R_o": dep.get("H_inf_over_R_o"),
         "R_inf_m": dep.get("R_inf_m"), "runout_star": dep.get("runout_star"),
@@ -200,12 +200,13 @@ def write_report(runs, outdir, written, title, notes):
              "## Runs", ""]
     rows = []
     for s in sums:
-        rest = fmt(s["t_rest_star"]) if s["at_rest"] else "not at rest (series to %s)" % fmt(s["t_end_star"])
+        rest = ("%s (%s)" % (fmt(s["t_rest_star"]), s["ended"]) if s["at_rest"]
+                else "not at rest (series to %s)" % fmt(s["t_end_star"]))
         rows.append((s["label"], fmt(s["a"]), fmt(s["W_D"]), fmt(s["per_D"]), fmt(s["cells"]), fmt(s["N_g"]),
                      fmt(s["N_g_paper"]), fmt(s["phi_control_volume"]), fmt(s["phi_grain_volume"]),
                      fmt(s["ranks"]), fmt(s["wall_min"]), rest))
     lines += table(("run", "a", "W/D", "D/dx", "cells", "N_g ours", "N_g paper", "phi_i control volume",
-                    "phi_i grain volume / R_o H_o W", "ranks", "wall (min)", "at rest at t sqrt(g/D)"), rows)
+                    "phi_i grain volume / R_o H_o W", "ranks", "wall (min)", "ended by itself at t sqrt(g/D)"), rows)
     lines += ["", "## Ours beside the paper", ""]
     lines += table(("quantity", "sim", "ours", "paper", "difference"), comparison_rows(runs, sums))
     lines += ["", "E_kx^max: mean over grains of m u_x^2/2, over m g D. Front speed: slope of x_front(t) "
