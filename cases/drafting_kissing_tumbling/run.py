@@ -60,7 +60,7 @@ def main():
     p.add_argument("--driver", default=os.path.join(HERE, "..", "..", "build", "liggghts_plugin", "gibm_liggghts"))
     p.add_argument("--np", type=int, default=1)
     p.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
-    p.add_argument("--out", default=os.path.join(HERE, "dkt_res8"))
+    p.add_argument("--out", default=os.path.join(HERE, "..", "..", "results", "drafting_kissing_tumbling", "dkt_res8"))
     p.add_argument("--replot", action="store_true", help="only redraw <out>/dkt.png from <out>/dkt.dat")
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)

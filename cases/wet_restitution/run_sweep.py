@@ -5,7 +5,7 @@ to 500 (density ratio and viscosity varied), the measured e/e_max against the
 correlation of Legendre et al. (2005), e/e_max = exp(-35/St).
 
 Usage: run_sweep.py [--driver build/liggghts_plugin/gibm_liggghts] [--res 10]
-                    [--np 1] [--jobs 1] [--out sweep_res10] [--eta 2e-4]
+                    [--np 1] [--jobs 1] [--out results/wet_restitution/sweep_res10] [--eta 2e-4]
                     [--only INDEX ...] [--series] [--replot]
 Writes <out>/table.md, <out>/table.csv, <out>/restitution.png and, with
 --series, each run's time series <out>/<name>.dat (t, gap, v_y, v_x). Definitions of U_in, U_out and e:
@@ -98,7 +98,7 @@ def main():
     p.add_argument("--series", action="store_true", help="keep each run's time series <out>/<name>.dat")
     p.add_argument("--replot", action="store_true", help="only redraw the plot from <out>/table.csv")
     args = p.parse_args()
-    args.out = os.path.abspath(args.out or os.path.join(HERE, f"sweep_res{args.res:g}"))
+    args.out = os.path.abspath(args.out or os.path.join(HERE, "..", "..", "results", "wet_restitution", f"sweep_res{args.res:g}"))
     os.makedirs(args.out, exist_ok=True)
     if args.replot:
         import csv
