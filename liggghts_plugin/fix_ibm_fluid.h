@@ -11,16 +11,9 @@
 
 #include "coupled_fluid.hpp"
 #include "fix.h"
+#include "format.h"
 
 namespace gibm {
-
-// printf into a std::string: the fix's error and log messages.
-template <typename... Values>
-std::string format(const char* fmt, Values... values) {
-  char buf[768];
-  std::snprintf(buf, sizeof buf, fmt, values...);
-  return buf;
-}
 
 class FixIbmFluid : public LAMMPS_NS::Fix {
  public:

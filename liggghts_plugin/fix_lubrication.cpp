@@ -16,6 +16,7 @@
 // one pass over the pairs, D_i summed (reverse comm with newton on) and sent
 // to ghosts, forces applied, ghost contributions summed (newton on).
 #include "fix_lubrication.h"
+#include "format.h"
 
 #include <mpi.h>
 
@@ -45,13 +46,6 @@ namespace gibm {
 namespace {
 
 constexpr const char* kKeywords = "viscosity, roughness, range, wall or frozen";
-
-template <typename... Values>
-std::string format(const char* fmt, Values... values) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, fmt, values...);
-  return buf;
-}
 
 }  // namespace
 
