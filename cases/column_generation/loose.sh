@@ -5,7 +5,8 @@
 # N grains are poured (default: the grains of phi_col R_o H_o W, phi_col = 0.537,
 # the grain-volume measure that comes with phi = 0.58 in the control volume),
 # none is cut. Poured with mu = 1.0, then mu_c, as the dense columns of W = 2.1 D,
-# so that the fluid is the one difference.
+# so that the fluid is the one difference. At rest when E_k < 1e-5 m g D per
+# grain (not the dry 1e-7: in the fluid a few grains creep for long after).
 # Usage: cases/column_generation/loose.sh [a] [W_D] [extra -var NAME VALUE ...]
 # Environment: NP (ranks, default 2).
 set -euo pipefail
@@ -14,4 +15,4 @@ source "$here/../common/liggghts_exe.sh"
 [[ "$(basename "$LIGGGHTS")" == gibm_liggghts ]] || LIGGGHTS="$repo/build/liggghts_plugin/gibm_liggghts"
 a=${1:-0.5}; W_D=${2:-2.1}; shift $(( $# < 2 ? $# : 2 ))
 N=$(awk -v a="$a" -v w="$W_D" 'BEGIN { pi = 3.14159265358979; printf "%d", 0.537 * 16 * 16 * a * w / (pi / 6) + 0.5 }')
-exec "$here/run.sh" "$a" "$W_D" -var fluid 1 -var mu_settle 1.0 -var N_target "$N" -var out "loose_column_a${a}_W${W_D}" "$@"
+exec "$here/run.sh" "$a" "$W_D" -var fluid 1 -var mu_settle 1.0 -var ke_rest 1e-5 -var N_target "$N" -var out "loose_column_a${a}_W${W_D}" "$@"
