@@ -48,9 +48,9 @@ Deposit deposit_of(const std::vector<double>& height, double bin_width, double D
   if (height.empty()) return d;
   d.height = *std::max_element(height.begin(), height.end());
   std::size_t k = 0;
-  while (k < height.size() && height[k] >= d.height - 0.5 * D) ++k;
+  while (k < height.size() && height[k] >= d.height - D) ++k;
   d.plateau = k * bin_width;
-  d.trapezoid = d.plateau >= std::max(0.2 * R_o, 3.0 * D);
+  d.trapezoid = d.plateau >= std::max(0.25 * R_o, 3.0 * D);
   std::vector<double> x, h;
   for (std::size_t b = k; b < height.size(); ++b)
     if (height[b] >= 0.2 * d.height && height[b] <= 0.8 * d.height) x.push_back((b + 0.5) * bin_width), h.push_back(height[b]);

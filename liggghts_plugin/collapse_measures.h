@@ -29,8 +29,9 @@ void outer_envelope(const std::vector<GrainExtent>& grains, double bin_width, st
 // The deposit at rest (Figs. 6, 7, 9) from its envelope.
 struct Deposit {
   double height = 0;        // H_inf (m): the highest envelope bin
-  double plateau = 0;       // length (m) from the wall over which h >= H_inf - D/2
-  bool trapezoid = false;   // plateau >= max(0.2 R_o, 3 D); a triangle otherwise
+  double plateau = 0;       // length (m) from the wall over which h >= H_inf - D (the top of a
+                            // settled column is rough by about D/2 from bin to bin)
+  bool trapezoid = false;   // plateau >= max(0.25 R_o, 3 D); a triangle otherwise
   double angle_deg = 0;     // static avalanche angle: -atan of the least-squares slope of h over
                             // the bins past the plateau with 0.2 H_inf <= h <= 0.8 H_inf (NaN: < 3 bins)
   int slope_bins = 0;       // bins in that fit

@@ -291,8 +291,8 @@ void FixCollapseDiagnostics::measure_deposit(const char* state) {
   add("H_inf_m", deposit_.height, "deposit height: highest envelope bin (m)");
   add("H_inf_over_R_o", deposit_.height / R_o_, "H_inf / R_o");
   add("H_inf_over_H_o", deposit_.height / H_o_, "H_inf / H_o");
-  add("plateau_over_D", deposit_.plateau / D_, "length from the wall with h >= H_inf - D/2, in D");
-  add("trapezoid", deposit_.trapezoid ? 1 : 0, "1: trapezoid (plateau >= max(0.2 R_o, 3 D)), 0: triangle");
+  add("plateau_over_D", deposit_.plateau / D_, "length from the wall with h >= H_inf - D, in D");
+  add("trapezoid", deposit_.trapezoid ? 1 : 0, "1: trapezoid (plateau >= max(0.25 R_o, 3 D)), 0: triangle");
   add("angle_deg", deposit_.angle_deg, "static avalanche angle: fit of h over 0.2-0.8 H_inf past the plateau");
   add("angle_bins", deposit_.slope_bins, "envelope bins in that fit");
   add("E_kx_max_star", ekx_max_ / (m_mean_ * g_ * D_), "max over time of mean(m u_x^2 / 2) / (m g D)");

@@ -192,6 +192,29 @@ class Run:
                   for k in ("T_v_s", "T_i_s", "T_ff_s")}
         self.t_unit = math.sqrt(self.D / G)
 
+    def shape_from_envelope(self):
+        """Deposit shape, plateau (D) and angle (deg) from the last envelope row,
+        by the rule of fix collapse/diagnostics (liggghts_plugin/collapse_measures.cpp,
+        deposit_of): plateau = bins from the wall with h >= H_inf - D; a trapezoid
+        when it is at least max(0.25 R_o, 3 D); the angle from the least-squares
+        slope over the bins past it with 0.2 H_inf <= h <= 0.8 H_inf. Re-derived
+        here so that runs written under an earlier rule read the same; None
+        without an envelope."""
+        if self.env_h is None or not finite(self.D):
+            return None
+        h = self.env_h[-1]
+        width = (self.env_x[1] - self.env_x[0]) * self.D if len(self.env_x) > 1 else self.D
+        top = float(np.max(h))
+        k = 0
+        while k < len(h) and h[k] >= top - self.D:
+            k += 1
+        plateau = k * width
+        xs = [(b + 0.5) * width for b in range(k, len(h)) if 0.2 * top <= h[b] <= 0.8 * top]
+        hs = [h[b] for b in range(k, len(h)) if 0.2 * top <= h[b] <= 0.8 * top]
+        angle = float(-np.degrees(np.arctan(np.polyfit(xs, hs, 1)[0]))) if len(xs) >= 3 else float("nan")
+        return {"trapezoid": plateau >= max(0.25 * self.R_o, 3 * self.D), "plateau_D": plateau / self.D,
+                "angle_deg": angle, "H_inf_m": top, "t_star": float(self.env_t[-1])}
+
     def time_s(self):
         """Time (s) of each series row."""
         return self.s["time"] if "time" in self.s else self.s["t_star"] * self.t_unit

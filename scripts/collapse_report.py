@@ -83,7 +83,8 @@ def summary(r):
                                      (int(pack["N_g"]) if cf.finite(pack.get("N_g")) else None))
     ekx = dep.get("E_kx_max_star")
     ekx = ekx if cf.finite(ekx) else (float(cf.np.nanmax(r.s["E_kx_star"])) if "E_kx_star" in r.s else None)
-    trap = dep.get("trapezoid")
+    shape = r.shape_from_envelope()  # the fix's current rule, whatever rule the run was written with
+    trap = (1.0 if shape["trapezoid"] else 0.0) if shape else dep.get("trapezoid")
     wall = num(i.get("wall_s"))
     return {
         "label": r.label, "sim": r.sim, "a": r.a, "W_D": W, "L_D": L, "H_D": num(i.get("H_D")),
@@ -95,7 +96,8 @@ def summary(r):
         "R_inf_over_R_o": dep.get("R_inf_over_R_o"), "H_inf_over_R_o": dep.get("H_inf_over_R_o"),
         "R_inf_m": dep.get("R_inf_m"), "runout_star": dep.get("runout_star"),
         "shape": None if not cf.finite(trap) else ("trapezoid" if trap > 0.5 else "triangle"),
-        "angle_deg": dep.get("angle_deg"), "front_speed_R_o_per_T_v": dep.get("front_speed_R_o_per_T_v"),
+        "angle_deg": shape["angle_deg"] if shape else dep.get("angle_deg"),
+        "plateau_D": shape["plateau_D"] if shape else dep.get("plateau_over_D"), "front_speed_R_o_per_T_v": dep.get("front_speed_R_o_per_T_v"),
         "P_b_max_star": r.pb_max(), "P_b_max_smoothed_star": r.pb_max_smoothed(), "T_v_s": r.T["T_v_s"], "R_o_m": r.R_o, "D_m": r.D,
         "machine": i.get("machine"),
     }
@@ -210,7 +212,10 @@ def write_report(runs, outdir, written, title, notes):
     lines += ["", "## Ours beside the paper", ""]
     lines += table(("quantity", "sim", "ours", "paper", "difference"), comparison_rows(runs, sums))
     lines += ["", "E_kx^max: mean over grains of m u_x^2/2, over m g D. Front speed: slope of x_front(t) "
-              "while the run-out is 0.2-0.8 of the final one. P_b^max: signed largest |P_b| at x = 0.8 R_o.",
+              "while the run-out is 0.2-0.8 of the final one. P_b^max: signed largest |P_b| at x = 0.8 R_o "
+              "(and of its 1 sqrt(D/g) running mean). Shape and angle: from the last envelope row, by the rule "
+              "of fix collapse/diagnostics (plateau = the bins from the wall within D of H_inf; a trapezoid "
+              "when it is at least max(0.25 R_o, 3 D); the angle from a line fit over 0.2-0.8 H_inf past it).",
               "", "## Figures", ""]
     for path in written:
         name = os.path.basename(path)

@@ -118,6 +118,23 @@ def main():
             if os.path.isfile(os.path.join(out, "summary.csv")) else []
         check(len(rows) == 2 and rows[0]["label"] == "sim1" and rows[1]["at_rest"] == "0",
               "summary.csv: 2 rows, sim1 first, sim6 not at rest", failures)
+        # The shape rule of the report against the C++ one (tests/plugin/test_collapse_measures.cpp,
+        # same piles): a flat top of 6 D then a slope of 1/2 is a trapezoid, plateau 8 D, angle atan(1/2);
+        # a slope from the wall is a triangle with a plateau of 3 D.
+        sys.path.insert(0, HERE)
+        import collapse_figures as cf
+        for flat, trapezoid, plateau in ((6.0, True, 8.0), (0.0, False, 3.0), (1.0, False, 3.0), (3.0, True, 5.0)):
+            folder = os.path.join(tmp, "pile_%g" % flat)
+            write_run(folder, 0.5, -1, False, None)
+            xc = (np.arange(40) + 0.5) * D
+            h = np.maximum(0.0, 8 * D - 0.5 * np.maximum(0.0, xc - flat * D))
+            with open(os.path.join(folder, "collapse_envelope.csv"), "w") as f:
+                f.write("step,time,t_star," + ",".join("h_%gD" % (k + 0.5) for k in range(40)) + "\n")
+                f.write("0,0,0," + ",".join("%.17g" % v for v in h) + "\n")
+            shape = cf.Run("pile", folder).shape_from_envelope()
+            check(shape["trapezoid"] == trapezoid and abs(shape["plateau_D"] - plateau) < 1e-9 and
+                  abs(shape["angle_deg"] - 26.565051177) < 1e-6,
+                  "shape rule on a pile with a %g D flat top: %s" % (flat, shape), failures)
         empty = os.path.join(tmp, "empty_run")
         os.makedirs(empty)
         res = subprocess.run([sys.executable, os.path.join(HERE, "collapse_report.py"), "--run", "bad=" + empty,

@@ -56,15 +56,17 @@ TEST(CollapseMeasures, TrapezoidAndTriangleAndTheirAngle) {
   const Deposit trapezoid = deposit_of(pile(H, 6 * D, 40), D, D, R_o);
   EXPECT_TRUE(trapezoid.trapezoid);
   EXPECT_DOUBLE_EQ(trapezoid.height, H);
-  EXPECT_NEAR(trapezoid.plateau, 7 * D, 1e-12);  // the plateau plus the first bin within D/2
+  EXPECT_NEAR(trapezoid.plateau, 8 * D, 1e-12);  // the plateau plus the two bins of the slope within D
   EXPECT_NEAR(trapezoid.angle_deg, std::atan(0.5) * 180 / M_PI, 1e-9);
   EXPECT_GE(trapezoid.slope_bins, 3);
   const Deposit triangle = deposit_of(pile(H, 0.0, 40), D, D, R_o);
   EXPECT_FALSE(triangle.trapezoid);
   EXPECT_NEAR(triangle.angle_deg, 26.565051177, 1e-6);
-  // The threshold: max(0.2 R_o, 3 D) = 3.2 D here.
-  EXPECT_FALSE(deposit_of(pile(H, 2.0 * D, 40), D, D, R_o).trapezoid);
-  EXPECT_TRUE(deposit_of(pile(H, 3.5 * D, 40), D, D, R_o).trapezoid);
+  // The threshold: max(0.25 R_o, 3 D) = 4 D here, of which the slope's first
+  // 2-3 D lie within D of the top: a flat top of 1 D is a triangle, 3 D a trapezoid.
+  EXPECT_NEAR(triangle.plateau, 3 * D, 1e-12);  // bins at 0, 0.5 and 1 D below its top
+  EXPECT_FALSE(deposit_of(pile(H, 1.0 * D, 40), D, D, R_o).trapezoid);
+  EXPECT_TRUE(deposit_of(pile(H, 3.0 * D, 40), D, D, R_o).trapezoid);
 }
 
 TEST(CollapseMeasures, FrontSpeedIsTheSlopeOfTheMiddlePhase) {
