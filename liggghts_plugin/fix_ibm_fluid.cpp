@@ -31,6 +31,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_gravity.h"
 #include "group.h"
 #include "modify.h"
 #include "update.h"
@@ -69,9 +70,13 @@ FixIbmFluid::~FixIbmFluid() {
 // ${name} and $(expr) in every value before the fix sees it.
 void FixIbmFluid::parse_keywords(int narg, char** arg) {
   std::vector<std::string> fluid_tokens;
+  std::vector<std::string> seen;  // the fix's own keywords, each at most once (the fluid's parser checks its own)
   for (int iarg = 3; iarg < narg;) {
     const std::string key = arg[iarg];
     const bool own = key == "every" || key == "forcing_passes" || key == "force_formulation" || key == "frozen";
+    if (own && std::find(seen.begin(), seen.end(), key) != seen.end())
+      error->fix_error(FLERR, this, ("keyword '" + key + "' is given twice").c_str());
+    if (own) seen.push_back(key);
     if (!own) {
       if (key == "dt") dt_given_ = true;
       fluid_tokens.push_back(key);
@@ -253,7 +258,28 @@ void FixIbmFluid::check_grains() {
                               .c_str());
 }
 
+// The buoyancy the fluid adds is -rho V g with the fluid's g: LIGGGHTS's
+// fix gravity must pull with the same g, or the grains float or sink wrongly.
+// Checked at setup, when every fix gravity has its vector.
+void FixIbmFluid::check_gravity() const {
+  const double* g = config_.gravity.data();
+  const double g_norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  for (int ifix = 0; ifix < modify->nfix; ++ifix) {
+    auto* gravity = dynamic_cast<FixGravity*>(modify->fix[ifix]);
+    if (!gravity || g_norm == 0.0) continue;  // no fluid gravity: warn_missing_buoyancy()
+    double dem[3];
+    gravity->get_gravity(dem);
+    const double diff = std::sqrt((dem[0] - g[0]) * (dem[0] - g[0]) + (dem[1] - g[1]) * (dem[1] - g[1]) +
+                                  (dem[2] - g[2]) * (dem[2] - g[2]));
+    if (diff > 1e-6 * g_norm)
+      error->all(FLERR, format("Fix ibm/fluid (id %s): keyword 'gravity' (%g, %g, %g) m/s2 differs from fix %s's "
+                               "gravity (%g, %g, %g) m/s2: the buoyancy would not match the weight", id, g[0], g[1],
+                               g[2], gravity->id, dem[0], dem[1], dem[2]).c_str());
+  }
+}
+
 void FixIbmFluid::setup(int vflag) {
+  check_gravity();
   if (!have_forces_) {
     fluid_step();
     have_forces_ = true;

@@ -50,6 +50,7 @@ class FixIbmFluid : public LAMMPS_NS::Fix {
  private:
   void parse_keywords(int narg, char** arg);
   void warn_missing_buoyancy();
+  void check_gravity() const;
   void derive_every();
   void check_box();
   void check_grains();

@@ -16,6 +16,7 @@
 // one pass over the pairs, D_i summed (reverse comm with newton on) and sent
 // to ghosts, forces applied, ghost contributions summed (newton on).
 #include "fix_lubrication.h"
+#include "fix_ibm_fluid.h"
 #include "format.h"
 
 #include <mpi.h>
@@ -25,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <set>
 #include <string>
 
 #include "atom.h"
@@ -64,8 +66,11 @@ FixLubrication::FixLubrication(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
 void FixLubrication::parse_keywords(int narg, char** arg) {
   bool have_viscosity = false;
   bool have_roughness = false;
+  std::set<std::string> seen;  // every keyword but 'wall' at most once
   for (int iarg = 3; iarg < narg;) {
     const std::string key = arg[iarg];
+    if (key != "wall" && !seen.insert(key).second)
+      error->fix_error(FLERR, this, ("keyword '" + key + "' is given twice").c_str());
     if (iarg + 1 >= narg)
       error->fix_error(FLERR, this, ("keyword '" + key + "' needs a value").c_str());
     const std::string value = arg[iarg + 1];
@@ -135,6 +140,13 @@ void FixLubrication::init() {
     error->fix_error(FLERR, this, "needs ghost-grain velocities: add 'communicate single vel yes'");
   if (force->pair == nullptr)
     error->fix_error(FLERR, this, "needs a granular pair style (pair_style gran ...) for its neighbour list");
+  // The film's viscosity is the fluid's: a different one is a mistake in the script.
+  for (int ifix = 0; ifix < modify->nfix; ++ifix)
+    if (const auto* fluid = dynamic_cast<const FixIbmFluid*>(modify->fix[ifix]))
+      if (fluid->fluid() && std::fabs(fluid->fluid()->config().viscosity - law_.viscosity) > 1e-9 * law_.viscosity)
+        error->fix_error(FLERR, this, format("keyword 'viscosity' value %g differs from fix ibm/fluid %s's viscosity %g: "
+                                             "the lubrication film is the coupled fluid", law_.viscosity,
+                                             modify->fix[ifix]->id, fluid->fluid()->config().viscosity).c_str());
 
   const int irequest = neighbor->request(this);
   neighbor->requests[irequest]->pair = 0;

@@ -94,6 +94,16 @@ CASES = [
      FIX + " viscosity 1e300\nset             atom 1 vy 0.1\nrun             30",
      "1 grains at the last fluid step, 0 now at DEM step 10: grain(s) 1 (last at 0.03 0.03 0.03 m) left the box "
      "(LIGGGHTS deletes them); the run stops rather than go on without them"),
+    ("own keyword given twice", FIX, FIX + " forcing_passes 2 forcing_passes 3",
+     "keyword 'forcing_passes' is given twice"),
+    ("fluid gravity against fix gravity", FIX,
+     "fix gravi all gravity 9.81 vector 0 -1 0\n" + FIX + " gravity 0 -98.1 0",
+     "keyword 'gravity' (0, -98.1, 0) m/s2 differs from fix gravi's gravity (0, -9.81, 0) m/s2: the buoyancy "
+     "would not match the weight"),
+    ("lubrication viscosity against the fluid's", FIX,
+     FIX + " viscosity 1.0\nfix lub all lubrication viscosity 0.5 roughness 2e-4",
+     "ERROR: Fix lubrication (id lub): keyword 'viscosity' value 0.5 differs from fix ibm/fluid fluid's viscosity 1: "
+     "the lubrication film is the coupled fluid"),
     ("output folder that cannot be made", FIX, FIX + " field_every 1 output_dir /proc/no_such_folder",
      "starting the run: cannot create output directory /proc/no_such_folder"),
     ("second instance", "run             0", FIX.replace("fix fluid", "fix fluid2") + "\nrun             0",
@@ -117,7 +127,8 @@ def main():
     p.add_argument("--driver", required=True)
     args = p.parse_args()
     args.driver = os.path.abspath(args.driver)
-    cases = [(name, SCENE.replace(old, new), PREFIX + message) for name, old, new, message in CASES]
+    cases = [(name, SCENE.replace(old, new), message if message.startswith("ERROR") else PREFIX + message)
+             for name, old, new, message in CASES]
     cases.append(("atom style without radius", ATOMIC_SCENE,
                   PREFIX + "needs per-grain radius, mass, omega and torque; atom style 'atomic' lacks radius mass "
                            "omega torque (use atom_style granular or sphere)"))

@@ -35,6 +35,7 @@ PREFIX = "ERROR: Fix lubrication (id lub): "
 
 # (name, line of SCENE to replace, replacement, expected message after PREFIX)
 CASES = [
+    ("keyword given twice", FIX, FIX + " roughness 1e-3", "keyword 'roughness' is given twice"),
     ("unknown keyword", FIX, FIX + " viscosty 2.0",
      "unknown keyword 'viscosty' (expected viscosity, roughness, range, wall or frozen)"),
     ("missing viscosity", FIX, "fix lub all lubrication roughness 2e-4",
