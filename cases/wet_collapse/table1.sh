@@ -17,12 +17,16 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../common/liggghts_exe.sh"
 [[ "$(basename "$LIGGGHTS")" == gibm_liggghts ]] || LIGGGHTS="$repo/build/liggghts_plugin/gibm_liggghts"
 sim=${1:?usage: table1.sh N (1-6) [-var NAME VALUE ...]}; shift
+# The tall columns (sims 4, 5) fall fast enough (1.8 sqrt(g D)) that the
+# flow between the grains passes CFL 0.9 at the paper's dt_f: they run with
+# cfl_max 1.5 (RK3 is stable to sqrt(3)) rather than a smaller dt_f.
+extra=()
 case "$sim" in
   1) a=0.5 W=2.1 L=64 H=30 per_D=10 ny=176 band=16 ;;
   2) a=0.5 W=2.1 L=64 H=30 per_D=20 ny=352 band=16 ;;
   3) a=0.5 W=5   L=64 H=30 per_D=10 ny=176 band=16 ;;
-  4) a=1   W=2.1 L=96 H=46 per_D=10 ny=288 band=24 ;;
-  5) a=1.5 W=2.1 L=90 H=54 per_D=10 ny=352 band=32 ;;
+  4) a=1   W=2.1 L=96 H=46 per_D=10 ny=288 band=24 extra=(-var cfl_max 1.5) ;;
+  5) a=1.5 W=2.1 L=90 H=54 per_D=10 ny=352 band=32 extra=(-var cfl_max 1.5) ;;
   6) a=0.5 W=2.1 L=64 H=30 per_D=10 ny=176 band=16 ;;
   *) echo "table1.sh: simulation '$sim' is not one of Table 1's 1-6" >&2; exit 2 ;;
 esac
@@ -38,7 +42,7 @@ echo "Table 1 simulation $sim: a = $a, W = $W D, L x H = $L D x $H D, D/dx = $pe
 start=$(date +%s)
 run_liggghts -in "$here/wet_collapse.in" -var cases "$repo/cases" -var column "$column" \
   -var a "$a" -var W_D "$W" -var L_D "$L" -var H_D "$H" -var per_D "$per_D" -var ny "$ny" -var band_D "$band" \
-  -log log.liggghts -echo none "$@" | grep -a -E "^(column|wet collapse|collapse/diag)|^fluid step|ERROR|WARNING"
+  -log log.liggghts -echo none "${extra[@]}" "$@" | grep -a -E "^(column|wet collapse|collapse/diag)|^fluid step|ERROR|WARNING"
 wall=$(( $(date +%s) - start ))
 echo "sim=$sim a=$a W_D=$W L_D=$L H_D=$H per_D=$per_D ny=$ny band_D=$band ranks=$NP wall_s=$wall column=$column machine=$(nproc)-core_$(sed -n "s/^model name[^:]*: *//p" /proc/cpuinfo | head -1 | tr -s " " "_") load_at_end=$(cut -d" " -f1 /proc/loadavg)" > run_info.txt
 echo "wall time $wall s on $NP ranks"
