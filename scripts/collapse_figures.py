@@ -458,26 +458,34 @@ def fig9_pressure_maps(runs, outdir, written):
 
 def fig10_basal_pressure(runs, outdir, written):
     """Paper Fig. 10 b: basal pore pressure P_b / ((rho_p - rho) g H_o) at x = 0.8 R_o vs t/T_v,
-    dense (sim 1, filled) and loose (sim 6, open); c: signed P_b^max vs phi_i (control volume)."""
+    dense (sim 1, filled) and loose (sim 6, open), raw samples thin, the 1 sqrt(D/g) running
+    mean bold; c: signed P_b^max of that mean (and of the raw samples, crosses) vs phi_i."""
     sel = by_sim(runs, 1, 6) or runs
     pts = [r for r in runs if finite(r.pack.get("phi_cv")) and finite(r.pb_max())]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4))
     for r in sel:
         t = r.time_s() / r.T["T_v_s"]
         loose = r.sim == 6
-        axes[0].plot(t, r.s["P_b_star"], lw=0.8, marker="o", markevery=max(1, len(t) // 20), ms=4,
-                     mfc="none" if loose else None, label=r.name())
+        line, = axes[0].plot(t, r.s["P_b_star"], lw=0.5, alpha=0.4)
+        n = max(1, int(round(1.0 / np.median(np.diff(r.s["t_star"])))))  # 1 sqrt(D/g) running mean
+        if len(t) > n:
+            axes[0].plot(t[n // 2:n // 2 + len(t) - n + 1], np.convolve(r.s["P_b_star"], np.ones(n) / n, "valid"),
+                         color=line.get_color(), lw=1.5, marker="o", markevery=max(1, len(t) // 20), ms=4,
+                         mfc="none" if loose else None, label=r.name() + " (1 sqrt(D/g) mean)")
     axes[0].axhline(0, color="k", lw=0.5)
     axes[0].set_xlabel("t / T_v")
     axes[0].set_ylabel("P_b / ((rho_p - rho) g H_o)")
     axes[0].set_title("b: basal pore pressure at x = 0.8 R_o", fontsize=9)
     axes[0].legend(fontsize=8)
     for r in pts:
-        axes[1].plot(r.pack["phi_cv"], r.pb_max(), "o", ms=8, mfc="none" if r.sim == 6 else None,
+        axes[1].plot(r.pack["phi_cv"], r.pb_max_smoothed(), "o", ms=8, mfc="none" if r.sim == 6 else None,
                      label="ours, %s%s" % (r.name(), "" if r.ended() else " (not at rest)"))
+        axes[1].plot(r.pack["phi_cv"], r.pb_max(), "x", color="0.5", ms=6)
+    if pts:
+        axes[1].plot([], [], "x", color="0.5", label="the same, raw samples (single-step spikes)")
     axes[1].axhline(0, color="k", lw=0.5)
     axes[1].set_xlabel("phi_i (control volume)")
-    axes[1].set_ylabel("P_b^max / ((rho_p - rho) g H_o)")
+    axes[1].set_ylabel("P_b^max / ((rho_p - rho) g H_o), running mean")
     axes[1].set_title("c: signed maximal basal pressure", fontsize=9)
     if pts:
         axes[1].legend(fontsize=8)
