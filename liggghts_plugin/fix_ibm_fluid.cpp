@@ -116,6 +116,17 @@ void FixIbmFluid::parse_keywords(int narg, char** arg) {
       frozen_groupbit_ = group->bitmask[igroup_frozen];
     }
   }
+  // Words of the standalone solver that have no meaning here: refused, never ignored.
+  const std::pair<const char*, const char*> standalone_only[] = {
+      {"steps", "the run command sets the length"}, {"end_time", "the run command sets the length"},
+      {"initial", "the fluid starts at rest"}, {"initial_velocity", "the fluid starts at rest"},
+      {"series_every", "the coupled run writes no fluid series"},
+      {"sphere", "the grains are LIGGGHTS's atoms of the fix group"},
+      {"ibm_force", "use this fix's keyword 'force_formulation'"}};
+  for (const auto& [word, why] : standalone_only)
+    if (std::find(fluid_tokens.begin(), fluid_tokens.end(), word) != fluid_tokens.end())
+      error->fix_error(FLERR, this, format("keyword '%s' belongs to the standalone fluid solver and is not used "
+                                           "by this fix (%s)", word, why).c_str());
   try {
     config_ = parse_solver_config(fluid_tokens);
   } catch (const InputError& e) {

@@ -94,6 +94,15 @@ CASES = [
      FIX + " viscosity 1e300\nset             atom 1 vy 0.1\nrun             30",
      "1 grains at the last fluid step, 0 now at DEM step 10: grain(s) 1 (last at 0.03 0.03 0.03 m) left the box "
      "(LIGGGHTS deletes them); the run stops rather than go on without them"),
+    ("standalone keyword: steps", FIX, FIX + " steps 100",
+     "keyword 'steps' belongs to the standalone fluid solver and is not used by this fix (the run command sets "
+     "the length)"),
+    ("standalone keyword: sphere", FIX, FIX + " sphere 0.03 0.03 0.03 0.01 2500 free 0 0 0 0 0 0",
+     "keyword 'sphere' belongs to the standalone fluid solver and is not used by this fix (the grains are "
+     "LIGGGHTS's atoms of the fix group)"),
+    ("standalone keyword: ibm_force", FIX, FIX + " ibm_force density_ratio",
+     "keyword 'ibm_force' belongs to the standalone fluid solver and is not used by this fix (use this fix's "
+     "keyword 'force_formulation')"),
     ("own keyword given twice", FIX, FIX + " forcing_passes 2 forcing_passes 3",
      "keyword 'forcing_passes' is given twice"),
     ("fluid gravity against fix gravity", FIX,
