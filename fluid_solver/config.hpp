@@ -13,6 +13,11 @@ namespace gibm {
 
 enum class Diffusion { Implicit, Explicit };
 
+// How FFTW picks its plans: by timing them (measure: fastest, but the plan, and
+// so the last bits of every sum, may differ from run to run unless the run's
+// wisdom is kept) or from its estimates (estimate: the same plan, the same bits, every time).
+enum class FftPlans { Measure, Estimate };
+
 // How the immersed boundary turns its forcing into the grains' hydrodynamic
 // force (immersed_boundary.hpp): the paper's eq. (3), or with the rate of
 // change of the fluid momentum inside the particle.
@@ -50,6 +55,7 @@ struct SolverConfig {
   double end_time = 0.0;  // s
   double cfl_max = 0.9;   // advective CFL limit of the RK3 scheme (stop beyond)
   Diffusion diffusion = Diffusion::Implicit;
+  FftPlans fft_plans = FftPlans::Measure;  // keyword fft_plans
   // Initial state of a standalone run (keywords: initial, initial_velocity).
   InitialFlow initial = InitialFlow::Rest;
   double initial_velocity = 0.0;  // velocity scale of the initial flow, m/s

@@ -36,9 +36,11 @@ FluidSolver::FluidSolver(const SolverConfig& config, MPI_Comm comm, const std::s
   phi_ = Field(nx, nyl, nz);
   divergence_ = Field(nx, nyl, nz);
   if (!wisdom_file.empty()) fftw_import_wisdom_from_filename(wisdom_file.c_str());  // absent: plan afresh
-  poisson_ = std::make_unique<PoissonFFT>(grid_, slab_, config_.bc, -1, comm_);
+  const unsigned planning = config_.fft_plans == FftPlans::Estimate ? FFTW_ESTIMATE : FFTW_MEASURE;
+  poisson_ = std::make_unique<PoissonFFT>(grid_, slab_, config_.bc, -1, comm_, planning);
   if (config_.diffusion == Diffusion::Implicit && config_.viscosity > 0.0)
-    for (int c = 0; c < 3; ++c) helmholtz_[c] = std::make_unique<PoissonFFT>(grid_, slab_, config_.bc, c, comm_);
+    for (int c = 0; c < 3; ++c)
+      helmholtz_[c] = std::make_unique<PoissonFFT>(grid_, slab_, config_.bc, c, comm_, planning);
   // Factorise the y systems of every stage once (a, b as step() passes them).
   poisson_->prepare(0.0, 1.0);
   for (int s = 0; s < 3; ++s)

@@ -67,6 +67,7 @@ Usage make_usage() {
       {"end_time", {1, "end_time seconds"}},
       {"cfl_max", {1, "cfl_max value"}},
       {"diffusion", {1, "diffusion implicit|explicit"}},
+      {"fft_plans", {1, "fft_plans measure|estimate"}},
       {"initial", {1, "initial rest|taylor_green|poiseuille"}},
       {"initial_velocity", {1, "initial_velocity U"}},
       {"output_dir", {1, "output_dir path"}},
@@ -211,6 +212,8 @@ class Parser {
       if (!(c.cfl_max > 0.0 && c.cfl_max <= 1.7)) fail(kw, values_[0], "must be in (0, 1.7]");
     } else if (kw == "diffusion") {
       c.diffusion = choice<Diffusion>(kw, {{"implicit", Diffusion::Implicit}, {"explicit", Diffusion::Explicit}});
+    } else if (kw == "fft_plans") {
+      c.fft_plans = choice<FftPlans>(kw, {{"measure", FftPlans::Measure}, {"estimate", FftPlans::Estimate}});
     } else if (kw == "initial") {
       c.initial = choice<InitialFlow>(
           kw, {{"rest", InitialFlow::Rest}, {"taylor_green", InitialFlow::TaylorGreen}, {"poiseuille", InitialFlow::Poiseuille}});

@@ -18,3 +18,8 @@ if(GIBM_PVPYTHON)
 endif()
 gibm_add_test(NAME fluid_io_checkpoint SOURCES test_checkpoint.cpp LIBS gibm_fluid RANKS 1 2 3)
 gibm_add_test(NAME fluid_io_time_series SOURCES test_time_series.cpp LIBS gibm_fluid RANKS 1 2 3)
+# Reproducibility: two runs with fft_plans estimate give the same bits.
+add_test(NAME fluid_io_fft_plans_reproducible
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_fft_plans.py
+                 --solver $<TARGET_FILE:fluid_solver> --mpiexec ${MPIEXEC_EXECUTABLE} --np 2)
+set_tests_properties(fluid_io_fft_plans_reproducible PROPERTIES TIMEOUT 120 PROCESSORS 2)
