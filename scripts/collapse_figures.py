@@ -256,9 +256,14 @@ class Run:
         return "front static" if d.get("front_static") == 1 else ""
 
     def end_time(self):
-        """t sqrt(g/D) at which the run ended by itself (nan if it did not)."""
+        """t sqrt(g/D) at which the run ended by itself, i.e. when its test passed
+        (nan if it did not); deposit files without the time were written at rest."""
         d, how = self.dep, self.ended()
-        return d.get("t_rest_star") if how == "at rest" else d.get("t_static_star") if how else float("nan")
+        if not how:
+            return float("nan")
+        if finite(d.get("t_measured_star")):
+            return d["t_measured_star"]
+        return d.get("t_rest_star", float("nan")) + (d.get("rest_time", 2.0) if how == "at rest" else 0.0)
 
     def name(self):
         """'sim N (dense)' / 'sim 6 (loose)' for Table 1 runs, else the label."""

@@ -195,7 +195,7 @@ def table(header, rows):
 
 def write_report(runs, outdir, written, title, notes):
     sums = [summary(r) for r in runs]
-    machines = sorted(set(s["machine"] for s in sums if s["machine"]))
+    machines = sorted(set(s["machine"].split(" load_at_end")[0] for s in sums if s["machine"]))
     lines = ["# " + title, "",
              "Machine: %s; %s cores on the machine that wrote this report." %
              ("; ".join(machines) if machines else os.uname().machine, os.cpu_count() or "n/a"), "",
