@@ -24,6 +24,8 @@ for sim in 1 2 3 4 5 6; do
   column=$(sed -n 's/.* column=\([^ ]*\).*/\1/p' "$dir/run_info.txt" 2>/dev/null || true)
   packing="$(dirname "${column:-/nonexistent}")/packing_$(basename "${column%.data}").txt"
   [[ -f "$packing" ]] && cp "$packing" "$out/data/sim$sim/"
+  # the copy names the column by file (its packing file lies beside it), not by this machine's path
+  [[ -f "$out/data/sim$sim/run_info.txt" ]] && sed -i 's| column=[^ ]*/\([^/ ]*\)| column=\1|' "$out/data/sim$sim/run_info.txt"
 done
 [[ ${#args[@]} -gt 0 ]] || { echo "collapse_study.sh: no run in $runs/wet_collapse_sim<N>/" >&2; exit 1; }
 notes=()
