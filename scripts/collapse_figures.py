@@ -362,8 +362,9 @@ def fig6_deposit_vs_a(runs, outdir, written):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, key, paper, name in zip(axes, ("H_inf_over_R_o", "R_inf_over_R_o"), (8 / 16, 25 / 16),
                                     ("H_inf / R_o", "R_inf / R_o")):
-        for r in sel:
-            ax.plot(r.a, r.dep.get(key, np.nan), "s", ms=7, label="ours, %s" % r.name())
+        for r in sel:  # a run that has not ended: its deposit so far, open
+            ax.plot(r.a, r.dep.get(key, np.nan), "s", ms=7, mfc=None if r.ended() else "none",
+                    label="ours, %s%s" % (r.name(), "" if r.ended() else " (so far, still moving)"))
         ax.plot(0.5, paper, "o", mfc="none", mec="k", ms=9, label="paper, text of sect. 3.1.2 (sim 3)")
         ax.set_xlabel("a = H_o / R_o")
         ax.set_ylabel(name)
@@ -375,12 +376,12 @@ def fig7_shapes(runs, outdir, written):
     """Paper Fig. 7: deposit shape in the (phi_i, a) plane, triangle marker for a triangle,
     square for a trapezoid; ours filled (phi_i of the control volume), the paper's open
     (only what its text states: sims 1 and 3 trapezoid at 0.60, sim 6 triangle at 0.58)."""
-    sel = [r for r in runs if finite(r.dep.get("trapezoid")) and finite(r.pack.get("phi_cv"))]
+    sel = [r for r in runs if r.ended() and r.shape_from_envelope() and finite(r.pack.get("phi_cv"))]
     if not sel:
         return
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for r in sel:
-        trap = r.dep["trapezoid"] > 0.5
+        trap = r.shape_from_envelope()["trapezoid"]  # the fix's rule on the last envelope (as the report table)
         ax.plot(r.pack["phi_cv"], r.a, "s" if trap else "^", ms=9,
                 label="ours, %s: %s" % (r.name(), "trapezoid" if trap else "triangle"))
     ax.plot(0.60, 0.5, "s", mfc="none", mec="k", ms=13, label="paper, sims 1, 3: trapezoid (sects. 3.1.2, 3.3)")
