@@ -31,7 +31,7 @@ mkdir -p "$out" && cd "$out"
 echo "reduced collapse: the column collapses in the fluid on $NP ranks, in $out (progress: fluid step, t, ETA to t_end)"
 run_liggghts -in "$repo/cases/wet_collapse/wet_collapse.in" -var cases "$repo/cases" -var column "$column" \
   -var a "$a" -var W_D "$W" -var R_o_D "$R_o" -var L_D 24 -var H_D 12 -var band_D 8 -var ny 96 \
-  -var t_end_star 60 -var progress_every 40 -var field_every_star 5 \
+  -var t_end_star 60 -var progress_every 40 -var field_every_star 5 -var static_time 10 \
   -log log.liggghts -echo none "$@" | grep -a -E "^(column|wet collapse|collapse/diag)|^fluid step|ERROR|WARNING"
 wall=$(( $(date +%s) - start ))
 echo "a=$a W_D=$W R_o_D=$R_o L_D=24 H_D=12 per_D=10 ny=96 band_D=8 ranks=$NP wall_s=$wall column=$column machine=$(nproc)-core_$(sed -n "s/^model name[^:]*: *//p" /proc/cpuinfo | head -1 | tr -s " " "_") load_at_end=$(cut -d" " -f1 /proc/loadavg)" > run_info.txt

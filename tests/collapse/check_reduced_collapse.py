@@ -6,8 +6,9 @@ the deposit, in a temporary folder, and what a collapse must show:
   - no grain lost or created (the series' grain count never changes);
   - the front advances (by more than 5 % of R_o) and stops (it moves less than
     0.5 % of R_o over the last 2 sqrt(D/g));
-  - the deposit is longer than the column (R_inf > R_o) and lower (H_inf below
-    the column's initial highest envelope bin);
+  - the deposit is longer than the column (R_inf > R_o) and lower (H_inf not
+    above the column's highest envelope bin, and the mean envelope over the
+    column's footprint 0 <= x <= R_o at least 2 % below the column's);
   - the basal pressure starts at hydrostatic (|P_b| < 1e-3 (rho_p - rho) g H_o
     in the first sample) and departs from it (its 1 sqrt(D/g) running mean
     reaches more than 5 times that);
@@ -69,9 +70,15 @@ def main():
         late = [f for f, tt in zip(front, t) if tt >= t[-1] - 2.0]
         check(max(late) - min(late) < 0.005, "the front stops: moved %.2e R_o over the last 2 sqrt(D/g)"
               % (max(late) - min(late)))
-        h0 = max(values[0] for k, values in env_rows.items() if k.startswith("h_"))
+        bins = [k for k in env_rows if k.startswith("h_")]
+        h0 = max(env_rows[k][0] for k in bins)
+        # over the column's footprint 0 <= x <= R_o the mean height drops as the grains spread
+        foot = [k for k in bins if float(k[2:-1]) * dep["D_m"] < dep["R_inf_m"] / dep["R_inf_over_R_o"]]
+        before, after = (sum(env_rows[k][i] for k in foot) / len(foot) for i in (0, -1))
         check(dep["R_inf_over_R_o"] > 1.0, "deposit longer than the column: R_inf/R_o = %.3f" % dep["R_inf_over_R_o"])
-        check(dep["H_inf_m"] < h0, "deposit lower than the column: H_inf = %.4f m < %.4f m" % (dep["H_inf_m"], h0))
+        check(dep["H_inf_m"] <= h0 and after < 0.98 * before,
+              "deposit lower than the column: H_inf = %.4f m <= %.4f m, mean height over 0..R_o %.4f m < 0.98 x "
+              "%.4f m" % (dep["H_inf_m"], h0, after, before))
         pb = s["P_b_star"]
         n = max(1, int(round(1.0 / (t[1] - t[0]))))
         mean = [sum(pb[k:k + n]) / n for k in range(len(pb) - n)]
