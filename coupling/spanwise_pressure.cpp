@@ -24,28 +24,34 @@ int row_of(const Grid& g, double y) {
   return j;
 }
 
+// This rank's share of the sum over the top row of spanwise means (the far field).
+double top_row_sum(const FluidSolver& solver) {
+  const Grid& g = solver.grid();
+  const int jl = g.n[1] - 1 - solver.slab().j0;
+  double sum = 0.0;
+  if (jl >= 0 && jl < solver.slab().nyl)
+    for (int i = 0; i < g.n[0]; ++i) sum += spanwise_mean(solver.fields().p, i, jl);
+  return sum;
+}
+
 }  // namespace
 
 double far_field_pressure(const FluidSolver& solver) {
-  const Grid& g = solver.grid();
-  const Slab& s = solver.slab();
-  const int jl = g.n[1] - 1 - s.j0;
-  double local = 0.0;
-  if (jl >= 0 && jl < s.nyl)
-    for (int i = 0; i < g.n[0]; ++i) local += spanwise_mean(solver.fields().p, i, jl);
-  double sum = 0.0;
+  double local = top_row_sum(solver), sum = 0.0;
   MPI_Allreduce(&local, &sum, 1, MPI_DOUBLE, MPI_SUM, solver.comm());
-  return sum / g.n[0];
+  return sum / solver.grid().n[0];
 }
 
+// One reduction for the probe and the far field (it runs every fluid step).
 double spanwise_pressure_at(const FluidSolver& solver, double x, double y) {
   const Grid& g = solver.grid();
   const Slab& s = solver.slab();
   const int i = std::clamp(int(std::floor(x / g.dx)), 0, g.n[0] - 1);
   const int jl = row_of(g, y) - s.j0;
-  double local = (jl >= 0 && jl < s.nyl) ? spanwise_mean(solver.fields().p, i, jl) : 0.0, at = 0.0;
-  MPI_Allreduce(&local, &at, 1, MPI_DOUBLE, MPI_SUM, solver.comm());
-  return at - far_field_pressure(solver);
+  double local[2] = {(jl >= 0 && jl < s.nyl) ? spanwise_mean(solver.fields().p, i, jl) : 0.0, top_row_sum(solver)};
+  double sum[2];
+  MPI_Allreduce(local, sum, 2, MPI_DOUBLE, MPI_SUM, solver.comm());
+  return sum[0] - sum[1] / g.n[0];
 }
 
 void write_spanwise_pressure(const std::string& path, const FluidSolver& solver,

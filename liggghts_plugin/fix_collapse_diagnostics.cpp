@@ -323,8 +323,7 @@ void FixCollapseDiagnostics::measure_deposit(const char* state) {
 
 void FixCollapseDiagnostics::write_pressure_map() const {
   std::vector<double> envelope(envelope_.size()), x(envelope_.size());
-  std::vector<GrainExtent> grains = grains_;
-  outer_envelope(grains, bin_D_ * D_, envelope);
+  outer_envelope(grains_, bin_D_ * D_, envelope);
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = (k + 0.5) * bin_D_ * D_;
   const std::string path = format("%spressure_%ld.h5", prefix_.c_str(), long(update->ntimestep));
   try {
