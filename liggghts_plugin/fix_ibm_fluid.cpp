@@ -27,6 +27,7 @@
 #include <limits>
 #include <cstdio>
 #include <cstring>
+#include <set>
 #include <string>
 
 #include "atom.h"
@@ -105,15 +106,16 @@ void FixIbmFluid::parse_keywords(int narg, char** arg) {
       {"sphere", Kind::Refused, "", 1, {}, standalone + " (the grains are LIGGGHTS's atoms of the fix group)", {}},
       {"ibm_force", Kind::Refused, "", 1, {}, standalone + " (use this fix's keyword 'force_formulation')", {}},
   };
+  std::set<std::string> given;
   try {
-    config_ = parse_solver_config(tokens, own);
+    config_ = parse_solver_config(tokens, own, &given);
   } catch (const InputError& e) {
     error->fix_error(FLERR, this, e.what());
   }
-  dt_given_ = std::find(tokens.begin(), tokens.end(), "dt") != tokens.end();
+  dt_given_ = given.count("dt") > 0;
   // The paper's explicit coupling unless virtual_mass is given (the
   // standalone solver's default is C_v = 1).
-  if (std::find(tokens.begin(), tokens.end(), "virtual_mass") == tokens.end()) config_.virtual_mass = 0.0;
+  if (!given.count("virtual_mass")) config_.virtual_mass = 0.0;
 }
 
 // pre_initial_integrate only in a run continued from a restart file, once.

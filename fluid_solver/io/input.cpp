@@ -92,6 +92,11 @@ class Parser {
   [[noreturn]] void fail(const std::string& value, const std::string& rule) const { fail(kw_, value, rule); }
   const std::string& value(std::size_t m) const { return values_[m]; }
   std::string given() const { return join(values_); }
+  std::set<std::string> keywords_given() const {
+    std::set<std::string> names;
+    for (const auto& [name, values] : given_) names.insert(name);
+    return names;
+  }
 
   double real(std::size_t m) const {
     const std::string& s = values_[m];
@@ -498,8 +503,12 @@ std::string vocabulary_markdown() {
   return t;
 }
 
-SolverConfig parse_solver_config(const std::vector<std::string>& tokens, const std::vector<KeywordSpec>& extra) {
-  return Parser(tokens, [](std::size_t) { return std::string(); }, extra).run();
+SolverConfig parse_solver_config(const std::vector<std::string>& tokens, const std::vector<KeywordSpec>& extra,
+                                 std::set<std::string>* given) {
+  Parser parser(tokens, [](std::size_t) { return std::string(); }, extra);
+  SolverConfig config = parser.run();
+  if (given) *given = parser.keywords_given();
+  return config;
 }
 
 SolverConfig read_solver_input(const std::string& path) {

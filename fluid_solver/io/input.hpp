@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,10 @@ struct KeywordSpec {
 // config.hpp for what is not given) and validates it (validate_solver_config).
 // Throws InputError naming the keyword, the value and the rule broken.
 // `extra`: keywords of the caller's, parsed among the others (KeywordSpec).
-SolverConfig parse_solver_config(const std::vector<std::string>& tokens, const std::vector<KeywordSpec>& extra = {});
+// `given`, when not null, receives the names of the keywords that were read,
+// so a caller can tell a default from a value given equal to it.
+SolverConfig parse_solver_config(const std::vector<std::string>& tokens, const std::vector<KeywordSpec>& extra = {},
+                                 std::set<std::string>* given = nullptr);
 
 // Reads an input file: one `keyword value...` per line, `#` starts a comment,
 // blank lines are skipped. The tokens of all lines are parsed as one list, as

@@ -107,6 +107,17 @@ TEST(FluidInput, FixArgumentsParseLikeAFile) {
   EXPECT_EQ(c.steps, 20);
 }
 
+TEST(FluidInput, ReportsTheKeywordsRead) {
+  // A value given equal to its default still counts as given (the coupled fix
+  // keys its own defaults of dt and virtual_mass on this).
+  std::set<std::string> given;
+  const SolverConfig c = parse_solver_config(split("cells 64 32 8 dt 1e-3 output_dir runs/x"), {}, &given);
+  EXPECT_EQ(c.dt, SolverConfig().dt);
+  EXPECT_EQ(given, (std::set<std::string>{"cells", "dt", "output_dir"}));
+  parse_solver_config({}, {}, &given);
+  EXPECT_TRUE(given.empty());
+}
+
 TEST(FluidInput, UnknownKeywordSuggestsNearest) {
   expect_error("viscosty 0.1", "viscosty", {"unknown keyword", "did you mean 'viscosity'"});
   expect_error("boundary_yhi noslip", "boundary_yhi", {"did you mean 'boundary_y_hi'"});
