@@ -2,6 +2,7 @@
 
 #include "ns/poisson_fft.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -76,6 +77,7 @@ void CoupledFluid::fluid_step() {
   const double t0 = MPI_Wtime();
   ibm_.begin_step(local_);
   solver_.step();
+  cfl_peak_ = std::max(cfl_peak_, solver_.cfl());
   ibm_.end_step(local_);
   fluid_seconds_ += MPI_Wtime() - t0;
 }
@@ -91,17 +93,19 @@ void CoupledFluid::write_output() {
   if (fields_ && every > 0 && solver_.step_count() % every == 0) write_fields();
 }
 
-// The progress line: step, simulated time, ETA, and the wall time per fluid
-// step of the fluid and of the exchange since the last line.
+// The progress line: step, simulated time, ETA, the wall time per fluid step
+// of the fluid and of the exchange, and the largest CFL number (against
+// cfl_max), all since the last line.
 void CoupledFluid::report_progress() {
   const long n = solver_.step_count(), every = solver_.config().progress_every;
   if (!progress_ || every <= 0 || n % every != 0) return;
   const double steps = double(n - mark_step_);
-  char extra[160];
-  std::snprintf(extra, sizeof extra, "fluid %.3e s/step  exchange %.3e s/step  (rank 0: %zu grains)",
-                (fluid_seconds_ - fluid_mark_) / steps, (exchange_seconds_ - exchange_mark_) / steps, local_.size());
+  char extra[200];
+  std::snprintf(extra, sizeof extra, "fluid %.3e s/step  exchange %.3e s/step  CFL %.3f (max %.3g)  (rank 0: %zu grains)",
+                (fluid_seconds_ - fluid_mark_) / steps, (exchange_seconds_ - exchange_mark_) / steps, cfl_peak_,
+                solver_.config().cfl_max, local_.size());
   progress_->report(n, solver_.time(), extra);
-  fluid_mark_ = fluid_seconds_, exchange_mark_ = exchange_seconds_, mark_step_ = n;
+  fluid_mark_ = fluid_seconds_, exchange_mark_ = exchange_seconds_, mark_step_ = n, cfl_peak_ = 0.0;
 }
 
 void CoupledFluid::start_run(long last_step, std::vector<std::FILE*> progress_to) {

@@ -115,6 +115,7 @@ class CoupledFluid {
   std::unique_ptr<FluidFieldOutput> fields_;
   double exchange_seconds_ = 0.0, fluid_seconds_ = 0.0;
   double exchange_mark_ = 0.0, fluid_mark_ = 0.0;  // totals at the last progress line
+  double cfl_peak_ = 0.0;                          // largest CFL number since the last progress line
   long mark_step_ = 0;
   long resumed_step_ = -1;  // the fluid step read by read_checkpoint (-1: none)
   const Spheres* last_owned_ = nullptr;  // the caller's grains of the last step (field output writes them)

@@ -118,7 +118,7 @@ double FluidSolver::check_time_step() const {
 // viscous solve sees the rigid motion (ImmersedBoundary::apply_to_increment).
 void FluidSolver::step() {
   const double t_start = MPI_Wtime();
-  check_time_step();
+  cfl_ = check_time_step();
   const double dt = config_.dt, rho = config_.density, nu = config_.viscosity / config_.density;
   const bool implicit = (config_.diffusion != Diffusion::Explicit) && nu > 0.0;
   FlowFields& u = state_;

@@ -56,6 +56,8 @@ class FluidSolver {
   // Checks the time-step limits for the current velocity; throws RunError
   // naming the limit when dt exceeds it. Returns the CFL number.
   double check_time_step() const;
+  // The CFL number checked at the start of the last step() (0 before the first).
+  double cfl() const { return cfl_; }
 
   FlowDiagnostics diagnostics() const;
   double max_divergence() const;
@@ -95,6 +97,7 @@ class FluidSolver {
   StageForcing* forcing_ = nullptr;
   int forcing_passes_ = 1;
   double time_ = 0.0;
+  double cfl_ = 0.0;
   long step_ = 0;
   double step_seconds_ = 0.0;
 };

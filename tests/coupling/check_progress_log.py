@@ -4,8 +4,10 @@ screen: restart_grains.in on one rank to DEM step 30 (fluid steps 1 at setup,
 then 2, 3, 4 at DEM steps 10, 20, 30) with `progress_every 2` must print, in
 log.liggghts and on standard output, exactly the lines of fluid steps 2 and 4:
 "fluid step k/4  t = <k dt_f> s  <wall> s/step  ETA hh:mm:ss ...", with the
-simulated time k * 1e-3 s (to 1e-12), a positive wall time per fluid step
-and ETA 00:00:00 at the last step; and no line with -screen none on stdout.
+simulated time k * 1e-3 s (to 1e-12), a positive wall time per fluid step,
+ETA 00:00:00 at the last step, and the largest CFL number since the last
+line, "CFL c (max 0.9)", with 0 <= c <= 0.9 and c > 0 at step 4 (the grains
+have set the fluid moving); and no line with -screen none on stdout.
 """
 import argparse
 import os
@@ -15,7 +17,8 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-LINE = re.compile(r"^fluid step (\d+)/(\d+)  t = (\S+) s  (\S+) s/step  ETA (\d\d):(\d\d):(\d\d)  fluid ")
+LINE = re.compile(r"^fluid step (\d+)/(\d+)  t = (\S+) s  (\S+) s/step  ETA (\d\d):(\d\d):(\d\d)  fluid "
+                  r".*  CFL (\S+) \(max (\S+)\)  ")
 
 
 def progress_lines(text):
@@ -43,7 +46,9 @@ def main():
             for m in lines:
                 k, t, wall = int(m.group(1)), float(m.group(3)), float(m.group(4))
                 eta = tuple(int(m.group(g)) for g in (5, 6, 7))
+                cfl, cfl_max = float(m.group(8)), float(m.group(9))
                 ok = ok and abs(t - k * 1e-3) < 1e-12 and wall > 0 and (k != 4 or eta == (0, 0, 0))
+                ok = ok and cfl_max == 0.9 and 0 <= cfl <= cfl_max and (k != 4 or cfl > 0)
             print(f"{'ok  ' if ok else 'FAIL'} {where}: {[m.group(0) for m in lines]}")
             if not ok:
                 failures.append(f"{where}: progress lines {steps}, expected fluid steps 2 and 4 of 4")
