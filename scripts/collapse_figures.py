@@ -294,7 +294,7 @@ def fig3_envelopes(runs, outdir, written):
         [r for r in runs if r.env_t is not None]
     if not runs:
         return
-    fig, axes = plt.subplots(len(runs), 1, figsize=(8, 2.6 * len(runs)), squeeze=False)
+    fig, axes = plt.subplots(len(runs), 1, figsize=(8, 2.8 * len(runs)), squeeze=False, constrained_layout=True)
     cmap = plt.get_cmap("viridis")
     for ax, r in zip(axes[:, 0], runs):
         for target in ENVELOPE_TIMES:

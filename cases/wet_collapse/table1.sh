@@ -24,11 +24,12 @@ sim=${1:?usage: table1.sh N (1-6) [-var NAME VALUE ...]}; shift
 # flow between the grains passes CFL 0.9 at the paper's dt_f: they run with
 # cfl_max 1.5 (RK3 is stable to sqrt(3)) rather than a smaller dt_f; the
 # tallest (sim 5) passed even that at t sqrt(g/D) = 12.5 (CFL 1.53) and runs
-# with dt_f = 500 dt_c as well.
+# with dt_f = 500 dt_c as well. At D/20 (sim 2) the same dt_f gives twice
+# the CFL number of sim 1: 0.94 at t sqrt(g/D) = 10, so cfl_max 1.5 too.
 extra=()
 case "$sim" in
   1) a=0.5 W=2.1 L=64 H=30 per_D=10 ny=176 band=16 ;;
-  2) a=0.5 W=2.1 L=64 H=30 per_D=20 ny=352 band=16 ;;
+  2) a=0.5 W=2.1 L=64 H=30 per_D=20 ny=352 band=16 extra=(-var cfl_max 1.5) ;;
   3) a=0.5 W=5   L=64 H=30 per_D=10 ny=176 band=16 ;;
   4) a=1   W=2.1 L=96 H=46 per_D=10 ny=288 band=24 extra=(-var cfl_max 1.5) ;;
   5) a=1.5 W=2.1 L=90 H=54 per_D=10 ny=352 band=32 extra=(-var cfl_max 1.5 -var fluid_every 500) ;;
