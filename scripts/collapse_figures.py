@@ -375,7 +375,9 @@ def fig6_deposit_vs_a(runs, outdir, written):
 def fig7_shapes(runs, outdir, written):
     """Paper Fig. 7: deposit shape in the (phi_i, a) plane, triangle marker for a triangle,
     square for a trapezoid; ours filled (phi_i of the control volume), the paper's open
-    (only what its text states: sims 1 and 3 trapezoid at 0.60, sim 6 triangle at 0.58)."""
+    (only what its text states: sims 1 and 3 trapezoid at 0.60, sim 6 triangle at 0.58),
+    and the one experiment of Rondon et al. (2011) that the text states (sect. 3.3:
+    a trapezoid at a = 0.5, phi_i = 0.58), black."""
     sel = [r for r in runs if r.ended() and r.shape_from_envelope() and finite(r.pack.get("phi_cv"))]
     if not sel:
         return
@@ -386,6 +388,8 @@ def fig7_shapes(runs, outdir, written):
                 label="ours, %s: %s" % (r.name(), "trapezoid" if trap else "triangle"))
     ax.plot(0.60, 0.5, "s", mfc="none", mec="k", ms=13, label="paper, sims 1, 3: trapezoid (sects. 3.1.2, 3.3)")
     ax.plot(0.58, 0.5, "^", mfc="none", mec="k", ms=13, label="paper, sim 6: triangle (sect. 3.3)")
+    ax.plot(0.58, 0.5, "s", color="k", ms=5,
+            label="Rondon et al. 2011 at 0.58: trapezoid (as the paper's sect. 3.3 states)")
     ax.margins(x=0.2)
     ax.set_ylim(min(0.25, min(r.a for r in sel) - 0.25), max(1.75, max(r.a for r in sel) + 0.25))
     ax.set_xlabel("phi_i (ours: control volume)")
@@ -493,11 +497,15 @@ def fig10_basal_pressure(runs, outdir, written):
     if pts:
         axes[1].plot([], [], "x", color="0.5", label="the same, raw samples (single-step spikes)")
     axes[1].axhline(0, color="k", lw=0.5)
+    # The experiments' sign rule, as the paper's introduction quotes it: P_b > 0
+    # below phi_ic ~ 0.59, < 0 above (their points are only drawn in the paper).
+    axes[1].axvline(0.59, color="k", ls="--", lw=0.8,
+                    label="Rondon et al. 2011: sign change at phi_ic ~ 0.59 (the paper's introduction)")
     axes[1].set_xlabel("phi_i (control volume)")
     axes[1].set_ylabel("P_b^max / ((rho_p - rho) g H_o), running mean")
     axes[1].set_title("c: signed maximal basal pressure", fontsize=9)
     if pts:
-        axes[1].legend(fontsize=8)
+        axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1))  # beside: the points fill the panel
     else:
         axes[1].text(0.5, 0.5, "n/a: no run with a packing file", ha="center", transform=axes[1].transAxes)
     save(fig, outdir, "fig10_basal_pressure.png", written)
