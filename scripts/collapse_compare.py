@@ -9,19 +9,21 @@ collapse/diagnostics), e.g. one simulation at two fluid steps:
 Prints each run's E_kx^max (and when) up to --t-max.
 """
 import argparse
-import csv
 import os
+import sys
 
-import matplotlib
+sys.dont_write_bytecode = True   # no cache folder beside the scripts
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import collapse_figures as cf  # noqa: E402  (the report's series reader, and matplotlib set up for files)
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = cf.plt
 
 
 def read_series(folder):
-    with open(os.path.join(folder, "collapse_series.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in ("t_star", "front_star", "E_kx_star")}
+    """t_star, front_star and E_kx_star of a run's collapse_series.csv (a row
+    still being written is dropped, as in the report)."""
+    names, data = cf.read_csv(os.path.join(folder, "collapse_series.csv"))
+    return {k: data[:, names.index(k)] for k in ("t_star", "front_star", "E_kx_star")}
 
 
 def main():
@@ -34,13 +36,12 @@ def main():
     for spec in args.run:
         label, folder = spec.rsplit("=", 1)  # the last =: a label may hold one
         s = read_series(folder)
-        keep = [i for i, t in enumerate(s["t_star"]) if args.t_max is None or t <= args.t_max]
-        t = [s["t_star"][i] for i in keep]
-        a1.plot(t, [s["front_star"][i] for i in keep], label=label)
-        a2.plot(t, [s["E_kx_star"][i] for i in keep], label=label)
-        m = max(keep, key=lambda i: s["E_kx_star"][i])
-        print(f"{label}: E_kx^max/(m g D) = {s['E_kx_star'][m]:.4f} at t sqrt(g/D) = {s['t_star'][m]:.2f} "
-              f"(series to {s['t_star'][keep[-1]]:.2f})")
+        keep = s["t_star"] <= (args.t_max if args.t_max is not None else float("inf"))
+        t, front, ekx = s["t_star"][keep], s["front_star"][keep], s["E_kx_star"][keep]
+        a1.plot(t, front, label=label)
+        a2.plot(t, ekx, label=label)
+        m = int(cf.np.argmax(ekx))
+        print(f"{label}: E_kx^max/(m g D) = {ekx[m]:.4f} at t sqrt(g/D) = {t[m]:.2f} (series to {t[-1]:.2f})")
     a1.set_xlabel("t sqrt(g/D)")
     a1.set_ylabel("(x_front - R_o) / R_o")
     a2.set_xlabel("t sqrt(g/D)")
